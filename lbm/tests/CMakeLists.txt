@@ -24,3 +24,4 @@ target_link_libraries(lbm_test_main PUBLIC lbm GTest::gtest)
 link_libraries(lbm_test_main)
 
 # --- tests (one line each) ---
+lbm_add_test(test_units test_units.cpp 1)
