@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(lbm_liggghts LANGUAGES CXX)
+project(lbm_liggghts LANGUAGES C CXX)
 
 # One configure builds the fluid library, its tools and tests, and the LIGGGHTS coupling.
 set(CMAKE_CXX_STANDARD 17)
