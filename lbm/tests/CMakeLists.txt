@@ -25,3 +25,10 @@ link_libraries(lbm_test_main)
 
 # --- tests (one line each) ---
 lbm_add_test(test_units test_units.cpp 1)
+lbm_add_test(test_hdf5_output test_hdf5_output.cpp 1)
+lbm_add_test(test_hdf5_output test_hdf5_output.cpp 2)
+lbm_add_test(test_hdf5_output test_hdf5_output.cpp 4)
+lbm_add_test(test_checkpoint test_checkpoint.cpp 1)
+lbm_add_test(test_checkpoint test_checkpoint.cpp 2)
+lbm_add_test(test_checkpoint test_checkpoint.cpp 4)
+lbm_add_test(test_voxel_mask test_voxel_mask.cpp 1)

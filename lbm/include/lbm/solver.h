@@ -1,0 +1,97 @@
+#pragma once
+// The fluid solver: one rank's block of a D3Q19 lattice, stepped with the AA pattern, with halo exchange,
+// boundary links and stability diagnostics. Lattice units throughout (see units.h for SI).
+//
+// A step is: sweep (collide + stream), exchange halos, apply boundary links. After an odd number of steps the
+// populations sit in the "swapped" AA state; every public query below accounts for that.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lbm/config.h"
+#include "lbm/decomposition.h"
+#include "lbm/error.h"
+#include "lbm/grid.h"
+
+namespace lbm {
+
+// A run stopped because the fluid blew up: where, when and the likely cause are in what().
+struct InstabilityError : Error {
+  InstabilityError(const std::string& msg, long step, Int3 cell) : Error(msg), step(step), cell(cell) {}
+  long step;
+  Int3 cell;  // global cell index
+};
+
+struct Diagnostics {
+  double mass = 0;                  // sum of rho over fluid cells
+  std::array<double, 3> momentum{};  // sum of rho u over fluid cells (u including the half-force shift)
+  double max_speed = 0;             // max |u|
+  double max_mach = 0;              // max |u| / c_s
+  long fluid_cells = 0;
+  bool finite = true;               // no NaN/Inf anywhere
+  Int3 worst_cell{};                // global index of the first non-finite cell, else of the fastest cell
+};
+
+class Solver {
+ public:
+  // comm: all ranks of the lattice; dec.rank_of maps grid positions to ranks of comm.
+  Solver(MPI_Comm comm, const Decomposition& dec, const FluidConfig& cfg);
+  ~Solver();
+  Solver(const Solver&) = delete;
+  Solver& operator=(const Solver&) = delete;
+
+  // Solid cells (global indices; called for ghost cells too, with periodic wrap). Rebuilds the boundary links.
+  void set_solid(const std::function<bool(int gx, int gy, int gz)>& is_solid);
+  // Equilibrium populations from density and velocity per cell (global indices). Resets the step counter.
+  void initialise(const std::function<void(int gx, int gy, int gz, double& rho, std::array<double, 3>& u)>& field);
+  void initialise_uniform(double rho, const std::array<double, 3>& u);
+
+  void step();
+  void run(long steps);
+  long time() const { return time_; }
+
+  const LocalGrid& grid() const { return grid_; }
+  const Decomposition& decomposition() const { return dec_; }
+  const FluidConfig& config() const { return cfg_; }
+  Int3 position() const { return pos_; }
+  int rank() const { return rank_; }
+  const std::string& sweep_name() const;
+
+  bool is_solid(int x, int y, int z) const { return solid_[grid_.index(x, y, z)] != 0; }
+  // Density and velocity of a local interior cell (velocity includes the Guo half-force shift).
+  void moments(int x, int y, int z, double& rho, std::array<double, 3>& u) const;
+  // Dense interior fields, x fastest: rho (1 value per cell) and u (3 per cell); solid cells get rho 1, u 0.
+  void macroscopic(std::vector<double>& rho, std::vector<double>& u) const;
+  std::vector<std::uint8_t> solid_mask() const;
+
+  // Collective over the communicator.
+  Diagnostics diagnostics() const;
+  // Collective: throws InstabilityError (same message on every rank) on NaN/Inf or Mach above the limit.
+  void check_stability() const;
+
+  // Raw state, for checkpoints: population i of padded cell k at populations()[i*grid().stride() + k].
+  double* populations() { return f_.data(); }
+  const double* populations() const { return f_.data(); }
+  int parity() const { return static_cast<int>(time_ & 1); }
+  // After populations() were overwritten (restart): set the step counter and re-establish ghost/boundary data.
+  void restore(long time);
+
+ private:
+  struct Impl;
+  void rebuild_links();
+  MPI_Comm comm_;
+  Decomposition dec_;
+  FluidConfig cfg_;
+  LocalGrid grid_;
+  Int3 pos_{};
+  int rank_ = 0;
+  long time_ = 0;
+  std::vector<double> f_;
+  std::vector<std::uint8_t> solid_;  // padded layout
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lbm

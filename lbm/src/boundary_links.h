@@ -1,0 +1,53 @@
+#pragma once
+// Boundary conditions as lists of links (fluid cell x, direction i) whose neighbour y = x + c_i is not fluid:
+// a solid voxel or a ghost cell outside a non-periodic face. With the AA pattern both streaming half-steps of a
+// step pair happen in the odd sweep, so each link acts twice:
+//   fill   (after the even sweep): put into slot i of y the value x will pull as f_inv(i)(x);
+//   finish (after the odd sweep):  move what x pushed into slot i of y back into x, slot inv(i).
+// The sweeps themselves never test for boundaries.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "lbm/config.h"
+#include "lbm/grid.h"
+
+namespace lbm {
+
+// What a ghost or solid cell is, seen from the links.
+enum class CellKind : std::uint8_t { Fluid, Solid, Face0 };  // Face0 + f: outside face f
+
+class BoundaryLinks {
+ public:
+  // kind(x,y,z) classifies every padded local cell; faces gives the condition behind each face.
+  BoundaryLinks(const LocalGrid& grid, const std::array<FaceCondition, 6>& faces,
+                const std::function<CellKind(int, int, int)>& kind);
+  void fill(double* f);
+  void finish(double* f);
+  std::size_t size() const { return bounce_.size() + pressure_.size() + outflow_.size(); }
+
+ private:
+  struct Bounce {  // halfway bounce-back, with the wall-velocity term -6 w_i rho0 c_i.u_w (Ladd 1994)
+    std::size_t x, y;
+    int i;
+    double shift;
+  };
+  struct Pressure {  // anti-bounce-back (Ginzburg 2008): f_inv(i) = -f*_i + 2 w_i rho_out (1 + 4.5 (c.u)^2 - 1.5 u^2)
+    std::size_t x, y;
+    int i;
+    double rho_out;
+    std::array<double, 3> u;  // velocity of x when filled, reused when finishing
+  };
+  struct Outflow {  // zero normal gradient: copy from the cell one layer inside
+    std::size_t x, y, x_in, y_in;
+    int i;
+  };
+  std::size_t stride_;
+  std::vector<Bounce> bounce_;
+  std::vector<Pressure> pressure_;
+  std::vector<Outflow> outflow_;
+};
+
+}  // namespace lbm

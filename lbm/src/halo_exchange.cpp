@@ -1,0 +1,96 @@
+#include "halo_exchange.h"
+
+#include <mpi.h>
+
+#include "lbm/d3q19.h"
+#include "lbm/error.h"
+
+namespace lbm {
+
+using namespace d3q19;
+
+namespace {
+int component(int i, int axis) { return axis == 0 ? cx[i] : axis == 1 ? cy[i] : cz[i]; }
+int side_of(int face) { return face % 2 == 0 ? -1 : +1; }
+}  // namespace
+
+HaloExchange::HaloExchange(const Decomposition& dec, Int3 pos, const LocalGrid& grid) : grid_(grid) {
+  MPI_Comm_rank(grid.comm, &my_rank_);
+  for (int face = 0; face < 6; ++face) {
+    const int axis = face / 2, side = side_of(face);
+    for (int i = 0; i < Q; ++i) {
+      if (component(i, axis) == side) outgoing_[face].push_back(i);
+      if (component(i, axis) == -side) incoming_[face].push_back(i);
+    }
+    Int3 npos = pos;
+    npos[axis] += side;
+    if (npos[axis] < 0 || npos[axis] >= dec.procs[axis]) {
+      if (!dec.periodic[axis]) continue;  // domain boundary: handled by the boundary links
+      npos[axis] = (npos[axis] + dec.procs[axis]) % dec.procs[axis];
+    }
+    faces_[face].neighbour = dec.rank_at(npos);
+  }
+}
+
+template <class Fn>
+void HaloExchange::for_layer(int axis, int layer, Fn&& fn) const {
+  const Int3 n = grid_.size;
+  Int3 lo{-1, -1, -1}, hi{n[0], n[1], n[2]};
+  lo[axis] = hi[axis] = layer;
+  for (int z = lo[2]; z <= hi[2]; ++z)
+    for (int y = lo[1]; y <= hi[1]; ++y)
+      for (int x = lo[0]; x <= hi[0]; ++x) fn(grid_.index(x, y, z));
+}
+
+void HaloExchange::pack(const double* f, int face, int layer, const std::vector<int>& slots,
+                        std::vector<double>& buf) const {
+  buf.clear();
+  const std::size_t s = grid_.stride();
+  for (int i : slots) for_layer(face / 2, layer, [&](std::size_t k) { buf.push_back(f[i * s + k]); });
+}
+
+void HaloExchange::unpack(double* f, int face, int layer, const std::vector<int>& slots,
+                          const std::vector<double>& buf) const {
+  const std::size_t s = grid_.stride();
+  std::size_t m = 0;
+  for (int i : slots) for_layer(face / 2, layer, [&](std::size_t k) { f[i * s + k] = buf[m++]; });
+}
+
+void HaloExchange::exchange(double* f, bool forward) {
+  for (int step = 0; step < 3; ++step) {
+    const int axis = forward ? step : 2 - step;
+    const int n = grid_.size[axis];
+    MPI_Request requests[4];
+    int nreq = 0;
+    for (int face = 2 * axis; face < 2 * axis + 2; ++face) {
+      FaceLink& link = faces_[face];
+      if (link.neighbour < 0) continue;
+      const int side = side_of(face);
+      const int boundary = side < 0 ? 0 : n - 1, ghost = side < 0 ? -1 : n;
+      // forward: send my boundary slots that point back at me from the neighbour's ghost (c[d] = -side);
+      // reverse: send what my cells wrote into my ghost (c[d] = side).
+      if (forward) pack(f, face, boundary, incoming_[face], link.send);
+      else pack(f, face, ghost, outgoing_[face], link.send);
+      link.recv.resize(link.send.size());
+      const int opposite = face ^ 1;
+      if (link.neighbour == my_rank_ && faces_[opposite].neighbour == my_rank_) continue;  // self: copy below
+      MPI_Irecv(link.recv.data(), static_cast<int>(link.recv.size()), MPI_DOUBLE, link.neighbour, opposite,
+                grid_.comm, &requests[nreq++]);
+      MPI_Isend(link.send.data(), static_cast<int>(link.send.size()), MPI_DOUBLE, link.neighbour, face, grid_.comm,
+                &requests[nreq++]);
+    }
+    if (nreq) MPI_Waitall(nreq, requests, MPI_STATUSES_IGNORE);
+    for (int face = 2 * axis; face < 2 * axis + 2; ++face) {
+      FaceLink& link = faces_[face];
+      if (link.neighbour < 0) continue;
+      const int opposite = face ^ 1;
+      if (link.neighbour == my_rank_ && faces_[opposite].neighbour == my_rank_) link.recv = faces_[opposite].send;
+      const int side = side_of(face);
+      const int boundary = side < 0 ? 0 : n - 1, ghost = side < 0 ? -1 : n;
+      if (forward) unpack(f, face, ghost, outgoing_[face], link.recv);
+      else unpack(f, face, boundary, incoming_[face], link.recv);
+    }
+  }
+}
+
+}  // namespace lbm

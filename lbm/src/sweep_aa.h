@@ -1,0 +1,92 @@
+#pragma once
+// Fused stream-collide with the AA pattern (Bailey et al. 2009): one population array, updated in place.
+//   even step: read f_i(x) from slot i of x, collide, write f*_i to slot inv(i) of x   (no neighbour access)
+//   odd step:  read f_i(x) = f*_i(x - c_i) from slot inv(i) of x - c_i, collide,
+//              write f*_i to slot i of x + c_i                                           (streams twice)
+// After an odd step slot i of x holds f_i(x) again ("natural" state). Each cell update reads 19 and writes 19
+// doubles: 304 bytes per lattice update, with no write-allocate traffic since every store hits a line just read.
+// Cells are visited in intervals of consecutive fluid cells along x, in blocks of kBlock cells.
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "collision.h"
+
+namespace lbm::kernel {
+
+inline constexpr double kBytesPerCellUpdate = 2.0 * Q * sizeof(double);
+
+// A run of consecutive fluid cells along x: padded index of the first cell and the number of cells.
+struct Interval {
+  std::size_t begin;
+  int length;
+};
+
+struct SweepArgs {
+  double* f = nullptr;                          // population storage, population i at f + i*stride
+  std::size_t stride = 0;
+  std::array<std::ptrdiff_t, Q> offset{};       // padded-index offset of c_i
+  const std::vector<Interval>* intervals = nullptr;
+};
+
+template <class Collision>
+void sweep_even(const SweepArgs& a, const Collision& collide) {
+  double* const f = a.f;
+  const std::size_t s = a.stride;
+  for (const Interval& iv : *a.intervals) {
+    for (int x = 0; x < iv.length; x += kBlock) {
+      const int n = std::min(kBlock, iv.length - x);
+      const std::size_t k0 = iv.begin + x;
+      alignas(64) Block b;
+      LBM_UNROLL for (int i = 0; i < Q; ++i) {
+        const double* src = f + i * s + k0;
+        for (int j = 0; j < n; ++j) b[i][j] = src[j];
+      }
+      collide(b, n);
+      LBM_UNROLL for (int i = 0; i < Q; ++i) {
+        double* dst = f + inv[i] * s + k0;
+        for (int j = 0; j < n; ++j) dst[j] = b[i][j];
+      }
+    }
+  }
+}
+
+template <class Collision>
+void sweep_odd(const SweepArgs& a, const Collision& collide) {
+  double* const f = a.f;
+  const std::size_t s = a.stride;
+  for (const Interval& iv : *a.intervals) {
+    for (int x = 0; x < iv.length; x += kBlock) {
+      const int n = std::min(kBlock, iv.length - x);
+      const std::size_t k0 = iv.begin + x;
+      alignas(64) Block b;
+      LBM_UNROLL for (int i = 0; i < Q; ++i) {
+        const double* src = f + inv[i] * s + k0 - a.offset[i];
+        for (int j = 0; j < n; ++j) b[i][j] = src[j];
+      }
+      collide(b, n);
+      LBM_UNROLL for (int i = 0; i < Q; ++i) {
+        double* dst = f + i * s + k0 + a.offset[i];
+        for (int j = 0; j < n; ++j) dst[j] = b[i][j];
+      }
+    }
+  }
+}
+
+// The pair of sweeps for one collision operator, chosen once per run (make_sweeps): the operator and its
+// options are compiled into both; calling through std::function costs one indirect call per sweep, not per cell.
+struct Sweeps {
+  std::function<void(const SweepArgs&)> even, odd;
+  std::string name;  // e.g. "trt+guo", printed in summaries and by the benchmark
+};
+
+template <class Collision>
+Sweeps sweeps_for(const Collision& c, std::string name) {
+  return {[c](const SweepArgs& a) { sweep_even(a, c); }, [c](const SweepArgs& a) { sweep_odd(a, c); },
+          std::move(name)};
+}
+
+}  // namespace lbm::kernel
