@@ -14,10 +14,9 @@
 #include <vector>
 
 #include "collision.h"
+#include "lbm/kernel_info.h"
 
 namespace lbm::kernel {
-
-inline constexpr double kBytesPerCellUpdate = 2.0 * Q * sizeof(double);
 
 // A run of consecutive fluid cells along x: padded index of the first cell and the number of cells.
 struct Interval {
@@ -32,47 +31,29 @@ struct SweepArgs {
   const std::vector<Interval>* intervals = nullptr;
 };
 
-template <class Collision>
-void sweep_even(const SweepArgs& a, const Collision& collide) {
-  double* const f = a.f;
-  const std::size_t s = a.stride;
-  for (const Interval& iv : *a.intervals) {
-    for (int x = 0; x < iv.length; x += kBlock) {
-      const int n = std::min(kBlock, iv.length - x);
-      const std::size_t k0 = iv.begin + x;
-      alignas(64) Block b;
-      LBM_UNROLL for (int i = 0; i < Q; ++i) {
-        const double* src = f + i * s + k0;
-        for (int j = 0; j < n; ++j) b[i][j] = src[j];
-      }
-      collide(b, n);
-      LBM_UNROLL for (int i = 0; i < Q; ++i) {
-        double* dst = f + inv[i] * s + k0;
-        for (int j = 0; j < n; ++j) dst[j] = b[i][j];
-      }
-    }
+// One block of n cells starting at padded index k0: gather, collide, scatter. Called with n = kBlock (a constant,
+// so the copies become vector moves) for whole blocks and with the remainder at the end of an interval.
+template <bool Odd, class Collision>
+inline void sweep_block(double* f, std::size_t s, const std::array<std::ptrdiff_t, Q>& offset, std::size_t k0, int n,
+                        const Collision& collide) {
+  alignas(64) Block b;
+  LBM_UNROLL for (int i = 0; i < Q; ++i) {
+    const double* src = Odd ? f + inv[i] * s + k0 - offset[i] : f + i * s + k0;
+    for (int j = 0; j < n; ++j) b[i][j] = src[j];
+  }
+  collide(b, n);
+  LBM_UNROLL for (int i = 0; i < Q; ++i) {
+    double* dst = Odd ? f + i * s + k0 + offset[i] : f + inv[i] * s + k0;
+    for (int j = 0; j < n; ++j) dst[j] = b[i][j];
   }
 }
 
-template <class Collision>
-void sweep_odd(const SweepArgs& a, const Collision& collide) {
-  double* const f = a.f;
-  const std::size_t s = a.stride;
+template <bool Odd, class Collision>
+void sweep(const SweepArgs& a, const Collision& collide) {
   for (const Interval& iv : *a.intervals) {
-    for (int x = 0; x < iv.length; x += kBlock) {
-      const int n = std::min(kBlock, iv.length - x);
-      const std::size_t k0 = iv.begin + x;
-      alignas(64) Block b;
-      LBM_UNROLL for (int i = 0; i < Q; ++i) {
-        const double* src = f + inv[i] * s + k0 - a.offset[i];
-        for (int j = 0; j < n; ++j) b[i][j] = src[j];
-      }
-      collide(b, n);
-      LBM_UNROLL for (int i = 0; i < Q; ++i) {
-        double* dst = f + i * s + k0 + a.offset[i];
-        for (int j = 0; j < n; ++j) dst[j] = b[i][j];
-      }
-    }
+    int x = 0;
+    for (; x + kBlock <= iv.length; x += kBlock) sweep_block<Odd>(a.f, a.stride, a.offset, iv.begin + x, kBlock, collide);
+    if (x < iv.length) sweep_block<Odd>(a.f, a.stride, a.offset, iv.begin + x, iv.length - x, collide);
   }
 }
 
@@ -85,7 +66,7 @@ struct Sweeps {
 
 template <class Collision>
 Sweeps sweeps_for(const Collision& c, std::string name) {
-  return {[c](const SweepArgs& a) { sweep_even(a, c); }, [c](const SweepArgs& a) { sweep_odd(a, c); },
+  return {[c](const SweepArgs& a) { sweep<false>(a, c); }, [c](const SweepArgs& a) { sweep<true>(a, c); },
           std::move(name)};
 }
 

@@ -1,0 +1,152 @@
+// lbm-bench: throughput of the fluid sweep in a periodic N^3 box, against this machine's in-place memory
+// bandwidth measured in the same run.
+//
+//   mpirun -np R build/bin/lbm-bench [--n 256] [--steps 20] [--collision bgk|trt|mrt] [--force] [--les C] [--all]
+//
+// Prints one greppable line per configuration ("lbm-bench: ...") and, last, one JSON object for the main one.
+// MLUPS = N^3 steps / wall seconds / 1e6. Bytes per cell update = 19 reads + 19 writes of 8 bytes (AA pattern,
+// no write-allocate). Bandwidth reference: each rank updates a double array as large as its populations in place
+// (a[i] = s * a[i]), all ranks at once, best of several passes — the same traffic pattern as an in-place sweep.
+#include <mpi.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "lbm/d3q19.h"
+#include "lbm/kernel_info.h"
+#include "lbm/solver.h"
+
+using namespace lbm;
+
+namespace {
+
+struct Options {
+  int n = 256;
+  int steps = 20;
+  std::string collision = "trt";
+  bool force = false;
+  double les = 0;
+  bool all = false;
+};
+
+[[noreturn]] void usage(const char* why) {
+  std::fprintf(stderr, "lbm-bench: %s\nusage: lbm-bench [--n N] [--steps M] [--collision bgk|trt|mrt] [--force] "
+                       "[--les C] [--all]\n", why);
+  MPI_Abort(MPI_COMM_WORLD, 2);
+  std::exit(2);
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    auto value = [&](const char* name) {
+      if (i + 1 >= argc) usage((std::string(name) + " needs a value").c_str());
+      return argv[++i];
+    };
+    if (!std::strcmp(argv[i], "--n")) o.n = std::atoi(value("--n"));
+    else if (!std::strcmp(argv[i], "--steps")) o.steps = std::atoi(value("--steps"));
+    else if (!std::strcmp(argv[i], "--collision")) o.collision = value("--collision");
+    else if (!std::strcmp(argv[i], "--les")) o.les = std::atof(value("--les"));
+    else if (!std::strcmp(argv[i], "--force")) o.force = true;
+    else if (!std::strcmp(argv[i], "--all")) o.all = true;
+    else usage((std::string("unknown argument ") + argv[i]).c_str());
+  }
+  if (o.n < 4) usage("--n must be >= 4");
+  if (o.steps < 2) usage("--steps must be >= 2");
+  if (o.collision != "bgk" && o.collision != "trt" && o.collision != "mrt") usage("--collision must be bgk, trt or mrt");
+  o.steps += o.steps % 2;  // whole AA step pairs
+  return o;
+}
+
+CollisionModel model_of(const std::string& s) {
+  return s == "bgk" ? CollisionModel::BGK : s == "mrt" ? CollisionModel::MRT : CollisionModel::TRT;
+}
+
+// In-place update bandwidth in bytes/s summed over all ranks.
+double inplace_bandwidth(std::size_t doubles_per_rank) {
+  std::vector<double> a(doubles_per_rank, 1.0);
+  double best = 1e300;
+  for (int pass = 0; pass < 5; ++pass) {
+    MPI_Barrier(MPI_COMM_WORLD);
+    const double t0 = MPI_Wtime();
+    const double s = 1.0 + 1e-9 * pass;
+    double* p = a.data();
+    for (std::size_t i = 0; i < a.size(); ++i) p[i] *= s;
+    MPI_Barrier(MPI_COMM_WORLD);
+    best = std::min(best, MPI_Wtime() - t0);
+  }
+  volatile double sink = a[a.size() / 2];
+  (void)sink;
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  return 2.0 * sizeof(double) * doubles_per_rank * ranks / best;
+}
+
+struct Result {
+  double mlups;
+  std::string name;
+};
+
+Result run(const Options& o, const std::string& collision, bool force, double les) {
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  FluidConfig cfg;
+  cfg.collision = model_of(collision);
+  cfg.tau = 0.6;
+  cfg.smagorinsky = les;
+  if (force) cfg.body_force = {1e-7, 0, 0};
+  for (auto& f : cfg.faces) f.type = FaceType::Periodic;
+  cfg.diagnostics_every = 0;
+  const Int3 global{o.n, o.n, o.n};
+  Solver s(MPI_COMM_WORLD, Decomposition::uniform(global, Decomposition::balanced_procs(ranks, global), {true, true, true}), cfg);
+  s.initialise([](int x, int y, int z, double& rho, std::array<double, 3>& u) {
+    rho = 1.0;
+    u = {1e-3 * ((x * 7 + y * 3 + z) % 5), 0, 0};
+  });
+  s.run(2);  // warm up: page in, first halo exchange
+  MPI_Barrier(MPI_COMM_WORLD);
+  const double t0 = MPI_Wtime();
+  s.run(o.steps);
+  MPI_Barrier(MPI_COMM_WORLD);
+  const double seconds = MPI_Wtime() - t0;
+  return {double(o.n) * o.n * o.n * o.steps / seconds / 1e6, s.sweep_name()};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  const Options o = parse(argc, argv);
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  const double bytes = kBytesPerCellUpdate;
+  const std::size_t cells_per_rank = std::size_t(o.n) * o.n * o.n / ranks;
+  const double bw = inplace_bandwidth(d3q19::Q * cells_per_rank);
+  auto report = [&](const Result& r) {
+    if (rank == 0)
+      std::printf("lbm-bench: kernel %-12s n %d ranks %d steps %d  %8.1f MLUPS  %6.1f GB/s  bw_ratio %.3f\n",
+                  r.name.c_str(), o.n, ranks, o.steps, r.mlups, r.mlups * bytes / 1e3, r.mlups * 1e6 * bytes / bw);
+  };
+  if (rank == 0)
+    std::printf("lbm-bench: in-place update bandwidth %.1f GB/s (%d ranks) -> roofline %.1f MLUPS at %.0f B/cell\n",
+                bw / 1e9, ranks, bw / bytes / 1e6, bytes);
+  if (o.all) {
+    for (const char* c : {"bgk", "trt", "mrt"}) report(run(o, c, false, 0));
+    report(run(o, "trt", true, 0));
+    report(run(o, "trt", false, 0.1));
+  }
+  const Result main_result = run(o, o.collision, o.force, o.les);
+  report(main_result);
+  if (rank == 0)
+    std::printf("{\"mlups\": %.2f, \"bytes_per_cell\": %.0f, \"bandwidth_gbs\": %.2f, \"bw_ratio\": %.4f, "
+                "\"ranks\": %d, \"n\": %d, \"steps\": %d, \"kernel\": \"%s\"}\n",
+                main_result.mlups, bytes, bw / 1e9, main_result.mlups * 1e6 * bytes / bw, ranks, o.n, o.steps,
+                main_result.name.c_str());
+  MPI_Finalize();
+  return 0;
+}

@@ -1,0 +1,69 @@
+#pragma once
+// Small helpers shared by the fluid tests: build a solver over a communicator with a given rank grid, and
+// global reductions of per-cell quantities.
+#include <mpi.h>
+
+#include <array>
+#include <functional>
+#include <memory>
+
+#include "lbm/solver.h"
+
+namespace lbm::test {
+
+inline int comm_size(MPI_Comm comm) {
+  int n = 0;
+  MPI_Comm_size(comm, &n);
+  return n;
+}
+
+inline std::unique_ptr<Solver> make_solver(const FluidConfig& cfg, Int3 global, MPI_Comm comm = MPI_COMM_WORLD,
+                                           Int3 procs = {0, 0, 0}) {
+  std::array<bool, 3> periodic{};
+  for (int a = 0; a < 3; ++a) periodic[a] = cfg.faces[2 * a].type == FaceType::Periodic;
+  if (procs[0] == 0) procs = Decomposition::balanced_procs(comm_size(comm), global);
+  return std::make_unique<Solver>(comm, Decomposition::uniform(global, procs, periodic), cfg);
+}
+
+inline FluidConfig periodic_config(CollisionModel model, double tau) {
+  FluidConfig cfg;
+  cfg.collision = model;
+  cfg.tau = tau;
+  for (auto& f : cfg.faces) f.type = FaceType::Periodic;
+  return cfg;
+}
+
+// Sum over all fluid cells of all ranks of fn(global x, y, z, rho, u).
+inline double global_sum(const Solver& s, const std::function<double(int, int, int, double, const std::array<double, 3>&)>& fn) {
+  const auto& g = s.grid();
+  double sum = 0;
+  for (int z = 0; z < g.size[2]; ++z)
+    for (int y = 0; y < g.size[1]; ++y)
+      for (int x = 0; x < g.size[0]; ++x) {
+        if (s.is_solid(x, y, z)) continue;
+        double rho;
+        std::array<double, 3> u;
+        s.moments(x, y, z, rho, u);
+        sum += fn(x + g.offset[0], y + g.offset[1], z + g.offset[2], rho, u);
+      }
+  MPI_Allreduce(MPI_IN_PLACE, &sum, 1, MPI_DOUBLE, MPI_SUM, g.comm);
+  return sum;
+}
+
+inline double global_max(const Solver& s, const std::function<double(int, int, int, double, const std::array<double, 3>&)>& fn) {
+  const auto& g = s.grid();
+  double m = -1e300;
+  for (int z = 0; z < g.size[2]; ++z)
+    for (int y = 0; y < g.size[1]; ++y)
+      for (int x = 0; x < g.size[0]; ++x) {
+        if (s.is_solid(x, y, z)) continue;
+        double rho;
+        std::array<double, 3> u;
+        s.moments(x, y, z, rho, u);
+        m = std::max(m, fn(x + g.offset[0], y + g.offset[1], z + g.offset[2], rho, u));
+      }
+  MPI_Allreduce(MPI_IN_PLACE, &m, 1, MPI_DOUBLE, MPI_MAX, g.comm);
+  return m;
+}
+
+}  // namespace lbm::test

@@ -1,0 +1,98 @@
+// The same scene on 1, 2 and 4 ranks gives the same fields (run with 4 ranks: the 1- and 2-rank solutions are
+// computed on sub-communicators of the same job).
+//
+//   periodic x | walls y (ylo at rest, yhi moving) | velocity inlet zlo, outflow zhi | a solid block | body force
+//
+// Every cell update does the same arithmetic whatever the decomposition, so the fields must agree to round-off;
+// 1e-12 leaves room only for summation order in nothing (there is none in the fields), any halo or boundary-link
+// error shows up as O(1e-4).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scene.h"
+
+using namespace lbm;
+
+namespace {
+
+const Int3 kGlobal{12, 10, 16};
+
+FluidConfig scene(CollisionModel model) {
+  FluidConfig cfg;
+  cfg.collision = model;
+  cfg.tau = 0.65;
+  cfg.body_force = {1e-5, 0, 0};
+  cfg.faces[XLO].type = cfg.faces[XHI].type = FaceType::Periodic;
+  cfg.faces[YLO].type = FaceType::Wall;
+  cfg.faces[YHI].type = FaceType::MovingWall;
+  cfg.faces[YHI].velocity = {0.02, 0, 0};
+  cfg.faces[ZLO].type = FaceType::Velocity;
+  cfg.faces[ZLO].velocity = {0, 0, 0.01};
+  cfg.faces[ZHI].type = FaceType::Outflow;
+  return cfg;
+}
+
+// Velocity and density of every global cell, gathered on rank 0 of comm (zeros elsewhere).
+std::vector<double> run_and_gather(MPI_Comm comm, Int3 procs, CollisionModel model, long steps) {
+  auto s = test::make_solver(scene(model), kGlobal, comm, procs);
+  s->set_solid([](int x, int y, int z) { return x >= 3 && x < 6 && y >= 2 && y < 5 && z >= 6 && z < 9; });
+  s->run(steps);
+  const auto& g = s->grid();
+  std::vector<double> field(4 * std::size_t(kGlobal[0]) * kGlobal[1] * kGlobal[2], 0.0);
+  for (int z = 0; z < g.size[2]; ++z)
+    for (int y = 0; y < g.size[1]; ++y)
+      for (int x = 0; x < g.size[0]; ++x) {
+        double rho;
+        std::array<double, 3> u;
+        s->moments(x, y, z, rho, u);
+        const std::size_t k =
+            ((std::size_t(z + g.offset[2]) * kGlobal[1]) + (y + g.offset[1])) * kGlobal[0] + (x + g.offset[0]);
+        field[4 * k] = s->is_solid(x, y, z) ? 0.0 : rho;
+        for (int a = 0; a < 3; ++a) field[4 * k + 1 + a] = s->is_solid(x, y, z) ? 0.0 : u[a];
+      }
+  int rank;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Reduce(rank == 0 ? MPI_IN_PLACE : field.data(), field.data(), static_cast<int>(field.size()), MPI_DOUBLE,
+             MPI_SUM, 0, comm);
+  return field;
+}
+
+double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) m = std::max(m, std::abs(a[k] - b[k]));
+  return m;
+}
+
+class RankIndependence : public ::testing::TestWithParam<CollisionModel> {};
+
+TEST_P(RankIndependence, OneTwoFourRanksAgree) {
+  int world_rank, world_size;
+  MPI_Comm_rank(MPI_COMM_WORLD, &world_rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &world_size);
+  ASSERT_EQ(world_size, 4) << "run this test with 4 ranks";
+  const long steps = 61;  // odd: the comparison also covers the swapped AA state
+  MPI_Comm one, two;
+  MPI_Comm_split(MPI_COMM_WORLD, world_rank == 0 ? 0 : MPI_UNDEFINED, 0, &one);
+  MPI_Comm_split(MPI_COMM_WORLD, world_rank < 2 ? 0 : MPI_UNDEFINED, 0, &two);
+  std::vector<double> f1, f2, f4x, f4;
+  if (one != MPI_COMM_NULL) f1 = run_and_gather(one, {1, 1, 1}, GetParam(), steps);
+  if (two != MPI_COMM_NULL) f2 = run_and_gather(two, {1, 1, 2}, GetParam(), steps);  // cut across the flow
+  f4 = run_and_gather(MPI_COMM_WORLD, {2, 2, 1}, GetParam(), steps);                  // cuts across x and the walls
+  f4x = run_and_gather(MPI_COMM_WORLD, {1, 2, 2}, GetParam(), steps);
+  if (world_rank == 0) {
+    double umax = 0;
+    for (std::size_t k = 0; k < f1.size(); k += 4) umax = std::max(umax, std::abs(f1[k + 3]));
+    ASSERT_GT(umax, 5e-3) << "the scene must actually flow";
+    EXPECT_LT(max_difference(f1, f2), 1e-12);
+    EXPECT_LT(max_difference(f1, f4), 1e-12);
+    EXPECT_LT(max_difference(f1, f4x), 1e-12);
+  }
+  if (one != MPI_COMM_NULL) MPI_Comm_free(&one);
+  if (two != MPI_COMM_NULL) MPI_Comm_free(&two);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllOperators, RankIndependence,
+                         ::testing::Values(CollisionModel::BGK, CollisionModel::TRT, CollisionModel::MRT));
+
+}  // namespace
