@@ -190,7 +190,7 @@ inline void check_grid(const LocalGrid& grid, const std::string& what) {
 // This rank's block of a global (nz, ny, nx[, extra...]) dataset: the grid's offsets and sizes in C order.
 inline Slab block(const LocalGrid& g, const std::vector<hsize_t>& extra = {}) {
   Slab s{{hsize_t(g.global[2]), hsize_t(g.global[1]), hsize_t(g.global[0])},
-         {hsize_t(g.offset[0]), hsize_t(g.offset[1]), hsize_t(g.offset[2])},
+         {hsize_t(g.offset[2]), hsize_t(g.offset[1]), hsize_t(g.offset[0])},
          {hsize_t(g.size[2]), hsize_t(g.size[1]), hsize_t(g.size[0])}};
   for (hsize_t e : extra) {
     s.dims.push_back(e);
