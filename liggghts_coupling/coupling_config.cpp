@@ -1,0 +1,222 @@
+#include "coupling_config.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+
+#include "coupling_error.h"
+
+namespace lbm_coupling {
+namespace {
+
+const char* const kKeywords =
+    "dx nu rho tau dt every substeps collision les method mode torque buoyancy bc body_force init output "
+    "u_max diagnostics";
+const char* const kBcWhere = "a face (xlo xhi ylo yhi zlo zhi) or an axis (x y z)";
+const char* const kBcTypes = "wall, moving_wall, velocity, pressure, outflow or periodic";
+const char* const kAxisNames = "xyz";
+
+std::string format(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+[[noreturn]] void fail_value(const std::string& what, const std::string& expects, const char* got) {
+  throw CouplingError("keyword '" + what + "' expects " + expects + ", got " +
+                      (got ? "'" + std::string(got) + "'" : std::string("nothing")));
+}
+
+std::optional<double> to_double(const char* s) {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s, &end);
+  if (end == s || *end != '\0' || errno == ERANGE || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::optional<long long> to_integer(const char* s) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(s, &end, 10);
+  if (end == s || *end != '\0' || errno == ERANGE) return std::nullopt;
+  return v;
+}
+
+// Reads the arguments left to right; every read checks that the argument exists before using it.
+class ArgReader {
+ public:
+  ArgReader(int narg, const char* const* arg) : narg_(narg), arg_(arg) {}
+
+  bool done() const { return next_ >= narg_; }
+  const char* keyword() { return arg_[next_++]; }
+
+  const char* word(const std::string& what, const std::string& expects) {
+    if (done()) fail_value(what, expects, nullptr);
+    return arg_[next_++];
+  }
+
+  template <class Ok>
+  double number(const std::string& what, const std::string& expects, Ok ok) {
+    const char* s = word(what, expects);
+    const std::optional<double> v = to_double(s);
+    if (!v || !ok(*v)) fail_value(what, expects, s);
+    return *v;
+  }
+
+  long long integer(const std::string& what, const std::string& expects, long long min, long long max) {
+    const char* s = word(what, expects);
+    const std::optional<long long> v = to_integer(s);
+    if (!v || *v < min || *v > max) fail_value(what, expects, s);
+    return *v;
+  }
+
+  std::array<double, 3> vector3(const std::string& what, const std::string& expects) {
+    std::array<double, 3> v{};
+    for (double& c : v) c = number(what, expects, [](double) { return true; });
+    return v;
+  }
+
+  bool yes_no(const std::string& what) {
+    const std::string s = word(what, "yes or no");
+    if (s != "yes" && s != "no") fail_value(what, "yes or no", s.c_str());
+    return s == "yes";
+  }
+
+  // One of names[0..n-1], returned as its index.
+  template <size_t N>
+  int choice(const std::string& what, const std::string& expects, const char* const (&names)[N]) {
+    const char* s = word(what, expects);
+    for (size_t i = 0; i < N; ++i)
+      if (std::string(s) == names[i]) return static_cast<int>(i);
+    fail_value(what, expects, s);
+  }
+
+ private:
+  int narg_;
+  const char* const* arg_;
+  int next_ = 0;
+};
+
+const char* const kCollisionNames[] = {"bgk", "trt", "mrt"};
+const char* const kMethodNames[] = {"psm", "mem"};
+const char* const kModeNames[] = {"two-way", "one-way", "none"};
+const char* const kBcTypeNames[] = {"wall", "moving_wall", "velocity", "pressure", "outflow", "periodic"};
+const char* const kFaceNames[] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+const char* const kWhereNames[] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi", "x", "y", "z"};
+
+// bc FACE TYPE [values] | bc AXIS periodic
+void parse_bc(ArgReader& in, CouplingConfig& c) {
+  const int where = in.choice("bc", kBcWhere, kWhereNames);
+  const std::string where_name = kWhereNames[where];
+  const bool is_axis = where >= 6;
+  const auto type = static_cast<BcType>(in.choice("bc " + where_name, kBcTypes, kBcTypeNames));
+  const std::string what = "bc " + where_name + " " + to_string(type);
+
+  if (is_axis && type != BcType::periodic)
+    throw CouplingError("'" + what + "': an axis takes only 'periodic'; name a face (" + where_name + "lo or " +
+                        where_name + "hi) for '" + to_string(type) + "'");
+  if (!is_axis && type == BcType::periodic)
+    throw CouplingError("'" + what + "': periodicity belongs to an axis, write 'bc " + where_name.substr(0, 1) +
+                        " periodic'");
+
+  FaceBc bc;
+  bc.type = type;
+  if (type == BcType::moving_wall || type == BcType::velocity)
+    bc.velocity = in.vector3(what, "3 numbers (ux uy uz in m/s)");
+  if (type == BcType::pressure)
+    bc.pressure = in.number(what, "a pressure (Pa, relative to the reference)", [](double) { return true; });
+  if (type == BcType::moving_wall && bc.velocity[where / 2] != 0) {
+    const std::string u = std::string("u") + kAxisNames[where / 2];
+    throw CouplingError("'" + what + "': the wall velocity must be tangential to the face (" + u + " = 0), got " +
+                        u + " = " + format(bc.velocity[where / 2]) + " m/s");
+  }
+
+  const int first = is_axis ? 2 * (where - 6) : where;
+  const int last = is_axis ? first + 1 : first;
+  for (int f = first; f <= last; ++f) {
+    if (c.bc[f]) throw CouplingError(std::string("bc for face '") + kFaceNames[f] + "' is given twice");
+    c.bc[f] = bc;
+  }
+}
+
+void parse_keyword(const std::string& kw, ArgReader& in, CouplingConfig& c) {
+  const auto positive = [](double v) { return v > 0; };
+  constexpr long long kIntMax = 2147483647;
+
+  if (kw == "dx") {
+    c.dx = in.number(kw, "a length > 0 (m)", positive);
+  } else if (kw == "nu") {
+    c.nu = in.number(kw, "a kinematic viscosity > 0 (m^2/s)", positive);
+  } else if (kw == "rho") {
+    c.rho = in.number(kw, "a density > 0 (kg/m^3)", positive);
+  } else if (kw == "tau") {
+    c.tau = in.number(kw, "a number > 0.5", [](double v) { return v > 0.5; });
+  } else if (kw == "dt") {
+    c.dt = in.number(kw, "a time step > 0 (s)", positive);
+  } else if (kw == "every") {
+    c.every = static_cast<int>(in.integer(kw, "an integer >= 1 (DEM steps per LBM step)", 1, kIntMax));
+  } else if (kw == "substeps") {
+    c.substeps = static_cast<int>(in.integer(kw, "an integer >= 1 (LBM steps per DEM step)", 1, kIntMax));
+  } else if (kw == "collision") {
+    c.collision = static_cast<Collision>(in.choice(kw, "bgk, trt or mrt", kCollisionNames));
+  } else if (kw == "les") {
+    c.les = in.number(kw, "a Smagorinsky constant > 0", positive);
+  } else if (kw == "method") {
+    c.method = static_cast<Method>(in.choice(kw, "psm or mem", kMethodNames));
+  } else if (kw == "mode") {
+    c.mode = static_cast<Mode>(in.choice(kw, "two-way, one-way or none", kModeNames));
+  } else if (kw == "torque") {
+    c.torque = in.yes_no(kw);
+  } else if (kw == "buoyancy") {
+    c.buoyancy = in.yes_no(kw);
+  } else if (kw == "bc") {
+    parse_bc(in, c);
+  } else if (kw == "body_force") {
+    c.body_force = in.vector3(kw, "3 numbers (fx fy fz in N/m^3)");
+  } else if (kw == "init") {
+    c.init_steps = in.integer(kw, "an integer >= 0 (fluid-only LBM steps)", 0, kIntMax);
+  } else if (kw == "output") {
+    c.output_every = static_cast<int>(in.integer(kw, "an integer >= 1 (LBM steps between outputs)", 1, kIntMax));
+    c.output_prefix = in.word("output", "a file prefix after the interval");
+  } else if (kw == "u_max") {
+    c.u_max = in.number(kw, "a speed > 0 (m/s)", positive);
+  } else if (kw == "diagnostics") {
+    c.diagnostics_every = static_cast<int>(
+        in.integer(kw, "an integer >= 0 (LBM steps between diagnostics, 0 = never)", 0, kIntMax));
+  } else {
+    throw CouplingError("unknown keyword '" + kw + "'; valid keywords: " + kKeywords);
+  }
+}
+
+}  // namespace
+
+CouplingConfig parse_coupling_args(int narg, const char* const* arg) {
+  CouplingConfig c;
+  ArgReader in(narg, arg);
+  std::set<std::string> seen;
+  while (!in.done()) {
+    const std::string kw = in.keyword();
+    if (kw != "bc" && !seen.insert(kw).second) throw CouplingError("keyword '" + kw + "' is given twice");
+    parse_keyword(kw, in, c);
+  }
+
+  if (!seen.count("dx")) throw CouplingError("missing required keyword 'dx' (lattice spacing, m)");
+  if (!seen.count("nu")) throw CouplingError("missing required keyword 'nu' (kinematic viscosity, m^2/s)");
+  if (!seen.count("rho")) throw CouplingError("missing required keyword 'rho' (fluid density, kg/m^3)");
+  if (c.tau && c.dt) throw CouplingError("give either 'tau' or 'dt', not both");
+  if (!c.tau && !c.dt)
+    throw CouplingError("missing keyword 'tau' (relaxation time) or 'dt' (LBM time step, s): give exactly one");
+  if (seen.count("every") && seen.count("substeps")) throw CouplingError("give either 'every' or 'substeps', not both");
+  return c;
+}
+
+const char* to_string(Collision c) { return kCollisionNames[static_cast<int>(c)]; }
+const char* to_string(Method m) { return kMethodNames[static_cast<int>(m)]; }
+const char* to_string(Mode m) { return kModeNames[static_cast<int>(m)]; }
+const char* to_string(BcType t) { return kBcTypeNames[static_cast<int>(t)]; }
+const char* face_name(int face) { return kFaceNames[face]; }
+
+}  // namespace lbm_coupling

@@ -1,0 +1,58 @@
+#pragma once
+// The arguments of `fix ID group-ID lbm_couple keyword value ...`, parsed into SI values, before any check
+// against LIGGGHTS' state (box, time step, boundaries: see time_stepping.h, lattice_decomposition.h,
+// boundary_resolution.h). No LIGGGHTS type in here, so the parser is unit-tested on its own.
+// Keywords, units and defaults are documented in liggghts_coupling/README.md.
+#include <array>
+#include <optional>
+#include <string>
+
+namespace lbm_coupling {
+
+enum class Collision { bgk, trt, mrt };
+enum class Method { psm, mem };
+enum class Mode { two_way, one_way, none };
+enum class BcType { wall, moving_wall, velocity, pressure, outflow, periodic };
+
+// face = 2*axis + (hi ? 1 : 0), the order of lbm::Face.
+enum Face { xlo = 0, xhi, ylo, yhi, zlo, zhi };
+
+struct FaceBc {
+  BcType type = BcType::wall;
+  std::array<double, 3> velocity{};  // moving_wall, velocity [m/s]
+  double pressure = 0;               // pressure [Pa] relative to the reference pressure of the fluid at rest
+};
+
+struct CouplingConfig {
+  double dx = 0;              // lattice spacing [m]
+  double nu = 0;              // kinematic viscosity [m^2/s]
+  double rho = 0;             // fluid density [kg/m^3]
+  std::optional<double> tau;  // relaxation time [-]; exactly one of tau, dt is set
+  std::optional<double> dt;   // LBM time step [s]
+  int every = 1;              // DEM steps per LBM step
+  int substeps = 1;           // LBM steps per DEM step; every and substeps are never both above 1
+  Collision collision = Collision::trt;
+  std::optional<double> les;  // Smagorinsky constant; empty: no LES
+  Method method = Method::psm;
+  Mode mode = Mode::two_way;
+  bool torque = true;
+  bool buoyancy = true;
+  std::array<std::optional<FaceBc>, 6> bc;  // empty: periodic where LIGGGHTS is periodic, else wall
+  std::array<double, 3> body_force{};       // force density on the fluid [N/m^3]
+  long long init_steps = 0;                 // fluid-only LBM steps before the coupling starts
+  int output_every = 0;                     // LBM steps between fluid outputs; 0: no output
+  std::string output_prefix;
+  std::optional<double> u_max;  // largest expected fluid speed [m/s], for the Mach check
+  int diagnostics_every = 100;  // LBM steps between mass/Mach/NaN checks; 0: never
+};
+
+// arg[0..narg-1] are the arguments after the style name. Throws CouplingError with the user-facing message.
+CouplingConfig parse_coupling_args(int narg, const char* const* arg);
+
+const char* to_string(Collision c);
+const char* to_string(Method m);
+const char* to_string(Mode m);
+const char* to_string(BcType t);
+const char* face_name(int face);
+
+}  // namespace lbm_coupling

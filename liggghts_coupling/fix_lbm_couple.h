@@ -1,0 +1,125 @@
+/* ----------------------------------------------------------------------
+   fix lbm_couple: resolved coupling of LIGGGHTS particles to a D3Q19
+   lattice-Boltzmann fluid filling the simulation box (issue 3).
+   Syntax, units and defaults: liggghts_coupling/README.md.
+   Registered at run time by the liggghts-lbm driver (style_registration.h).
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+
+FixStyle(lbm_couple,FixLbmCouple)
+
+#else
+
+#ifndef LMP_FIX_LBM_COUPLE_H
+#define LMP_FIX_LBM_COUPLE_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixLbmCouple : public Fix {
+ public:
+  FixLbmCouple(class LAMMPS *, int, char **);
+  ~FixLbmCouple() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  double compute_vector(int) override;
+  double extend_cut_ghost() override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+ private:
+  struct Impl;    // configuration now; the fluid (lbm/) objects once they exist
+  Impl *impl_;
+  double **hydro_;  // per atom (owned and ghost): force xyz [N], torque xyz [N m], held between LBM steps
+
+  void check_comm_settings();
+  void check_host_state();
+  void read_decomposition();
+  void print_summary();
+  double ghost_cut_needed();
+  void fail(const char *file, int line, const char *message);
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif
+
+/* ERROR/WARNING messages:
+
+Every message is printed as "ERROR: Fix lbm_couple (id ID): <message>". The parser's messages
+(bad value, missing value, unknown keyword, missing required keyword, duplicates) name the keyword and the
+valid range: see coupling_config.cpp and the README. The messages about LIGGGHTS' state:
+
+E: needs 'newton off': granular pair styles require it, and the fix sums its ghost-atom deposits itself (reverse_comm_fix); put 'newton off' before the box is created
+
+Use `newton off` in the input script.
+
+E: needs a 3d simulation
+
+Remove `dimension 2`: the lattice is D3Q19.
+
+E: needs an orthogonal box, not a triclinic one
+
+Create the box from a block region without tilt.
+
+E: needs atom_style granular or sphere (per-atom radius, omega and torque)
+
+Use `atom_style granular` (or `sphere`).
+
+E: needs ghost atom velocities for the fluid to see particles of neighbour ranks: add 'communicate single vel yes'
+
+Add that line to the input script before the run.
+
+E: must be defined before fix multisphere (ID), or the bodies miss the hydrodynamic force for half a step
+
+Move the lbm_couple fix line above the multisphere fix.
+
+E: LIGGGHTS boundary 'm' on face zhi shrink-wraps the box around the particles, but the lattice cannot follow a moving box: use 'f' (wall) or 'p' (periodic) along z in the boundary command
+
+Use `boundary` styles p or f only.
+
+E: face xlo has bc 'wall' but LIGGGHTS is periodic along x (boundary p): drop the bc, or use 'f' along x in the boundary command
+
+Lattice and LIGGGHTS periodicity must agree.
+
+E: 'bc y periodic' needs LIGGGHTS to be periodic along y, but the boundary command gives 'f f': use 'p' along y in the boundary command, or drop the bc (walls)
+
+Lattice and LIGGGHTS periodicity must agree.
+
+E: box length along x (L m) is not an integer multiple of dx (dx m): ...; use dx ... or ..., or a box length along x of ... or ... m
+
+Change dx or the box to one of the suggested values.
+
+E: dt_LB = ... must equal every * dt_DEM = ... (to 1e-09 relative): use tau ..., or every N with tau ..., or 'timestep ...' in the input script
+
+Any of the suggested changes makes the LBM step an integer multiple (or fraction, with substeps) of the DEM step.
+
+E: the processor grid gives P ranks along z for N lattice cells: the rank at position k would get no cell (...)
+
+Use fewer processors along that axis or a smaller dx.
+
+E: ghost cut-off C m is below the R m the coupling needs (largest radius + 1.5 dx)
+
+Should not happen (the fix extends the cut-off itself); use 'communicate single cutoff R' as a workaround.
+
+W: the smallest particle diameter ... is ... cells, below 6 cells per diameter: ...
+
+Use the suggested dx.
+
+W: Mach number ... of u_max ... is above 0.1: ...
+
+Use a smaller tau or dt.
+
+*/

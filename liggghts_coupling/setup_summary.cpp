@@ -1,0 +1,88 @@
+#include "setup_summary.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace lbm_coupling {
+namespace {
+
+std::string face_text(int f, const FaceBc& bc) {
+  std::ostringstream s;
+  s << face_name(f) << ' ' << to_string(bc.type);
+  if (bc.type == BcType::moving_wall || bc.type == BcType::velocity)
+    s << " (" << bc.velocity[0] << ' ' << bc.velocity[1] << ' ' << bc.velocity[2] << " m/s)";
+  if (bc.type == BcType::pressure) s << " (" << bc.pressure << " Pa)";
+  return s.str();
+}
+
+}  // namespace
+
+double mach_number(double u_max, double dx, double dt_lb) { return u_max * dt_lb / dx * std::sqrt(3.0); }
+
+std::string format_setup_summary(const SetupFacts& f) {
+  const CouplingConfig& c = f.config;
+  const LatticeDecomposition& L = f.lattice;
+  std::ostringstream s;
+  s << "fix lbm_couple (id " << f.fix_id << "): D3Q19 lattice Boltzmann, mode " << to_string(c.mode) << ", method "
+    << to_string(c.method) << ", collision " << to_string(c.collision) << ", LES ";
+  if (c.les) s << "C_s " << *c.les << "\n"; else s << "off\n";
+  s << "  lattice     " << L.cells[0] << " x " << L.cells[1] << " x " << L.cells[2] << " cells, dx " << c.dx
+    << " m, box " << f.box_length[0] << " x " << f.box_length[1] << " x " << f.box_length[2] << " m\n";
+  s << "  fluid       nu " << c.nu << " m^2/s, rho " << c.rho << " kg/m^3, body force " << c.body_force[0] << ' '
+    << c.body_force[1] << ' ' << c.body_force[2] << " N/m^3\n";
+  s << "  time        tau " << f.time.tau << ", dt_LB " << f.time.dt_lb << " s = ";
+  if (f.time.substeps > 1) s << "dt_DEM " << f.dt_dem << " s / " << f.time.substeps << " substeps\n";
+  else s << "every " << f.time.every << " DEM steps of " << f.dt_dem << " s\n";
+  s << "  Mach        ";
+  if (c.u_max) s << mach_number(*c.u_max, c.dx, f.time.dt_lb) << " at u_max " << *c.u_max << " m/s\n";
+  else s << "unknown (give u_max to check it)\n";
+  s << "  particles   ";
+  if (f.d_max > 0)
+    s << "diameter " << f.d_min / c.dx << " to " << f.d_max / c.dx << " cells (" << f.d_min << " to " << f.d_max
+      << " m)\n";
+  else s << "none yet\n";
+  s << "  gravity     ";
+  if (f.gravity) s << (*f.gravity)[0] << ' ' << (*f.gravity)[1] << ' ' << (*f.gravity)[2] << " m/s^2 (fix gravity)";
+  else s << "none (no fix gravity)";
+  s << ", buoyancy " << (c.buoyancy ? "yes" : "no") << ", torque " << (c.torque ? "yes" : "no") << "\n";
+  s << "  faces       ";
+  for (int face = 0; face < 6; ++face) s << (face ? ", " : "") << face_text(face, f.faces[face]);
+  s << "\n  processors  " << L.procs[0] << " x " << L.procs[1] << " x " << L.procs[2] << ", ghost cut-off "
+    << f.cutghost << " m (coupling needs " << f.cutghost_needed << " m)\n";
+  for (int d = 0; d < 3; ++d) {
+    s << "  cell cuts " << "xyz"[d];
+    for (int cut : L.cuts[d]) s << ' ' << cut;
+    s << "\n";
+  }
+  s << "  schedule    init " << c.init_steps << " fluid-only steps, output ";
+  if (c.output_every > 0) s << "every " << c.output_every << " LBM steps to " << c.output_prefix;
+  else s << "none";
+  s << ", diagnostics ";
+  if (c.diagnostics_every > 0) s << "every " << c.diagnostics_every << " LBM steps\n"; else s << "off\n";
+  return s.str();
+}
+
+std::vector<std::string> setup_warnings(const SetupFacts& f) {
+  const CouplingConfig& c = f.config;
+  std::vector<std::string> w;
+  if (f.d_min > 0 && f.d_min / c.dx < kMinCellsPerDiameter) {
+    std::ostringstream s;
+    s << "fix lbm_couple (id " << f.fix_id << "): the smallest particle diameter " << f.d_min << " m is "
+      << f.d_min / c.dx << " cells, below " << kMinCellsPerDiameter
+      << " cells per diameter: hydrodynamic forces will be inaccurate; use dx <= " << f.d_min / kMinCellsPerDiameter
+      << " m";
+    w.push_back(s.str());
+  }
+  if (c.u_max) {
+    const double ma = mach_number(*c.u_max, c.dx, f.time.dt_lb);
+    if (ma > kMachWarn) {
+      std::ostringstream s;
+      s << "fix lbm_couple (id " << f.fix_id << "): Mach number " << ma << " of u_max " << *c.u_max
+        << " m/s is above " << kMachWarn << ": compressibility errors grow as Ma^2; use a smaller tau or dt";
+      w.push_back(s.str());
+    }
+  }
+  return w;
+}
+
+}  // namespace lbm_coupling

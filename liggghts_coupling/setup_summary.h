@@ -1,0 +1,39 @@
+#pragma once
+// The set-up summary the fix prints on rank 0 (screen and log file), and the warnings that go with it.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coupling_config.h"
+#include "lattice_decomposition.h"
+#include "time_stepping.h"
+
+namespace lbm_coupling {
+
+// Below this many cells per particle diameter, the fluid resolution of a particle is poor.
+constexpr double kMinCellsPerDiameter = 6;
+// Above this Mach number of u_max, compressibility errors (~Ma^2) become visible.
+constexpr double kMachWarn = 0.1;
+
+struct SetupFacts {
+  std::string fix_id;
+  CouplingConfig config;
+  TimeStepping time;
+  double dt_dem = 0;                     // LIGGGHTS timestep [s]
+  LatticeDecomposition lattice;
+  std::array<FaceBc, 6> faces;
+  std::array<double, 3> box_length{};   // [m]
+  double d_min = 0, d_max = 0;          // particle diameters [m] from atoms and particle templates; 0: none yet
+  std::optional<std::array<double, 3>> gravity;  // from fix gravity [m/s^2]
+  double cutghost = 0;                  // LIGGGHTS ghost cut-off [m]
+  double cutghost_needed = 0;           // what the coupling needs [m]
+};
+
+// Mach number of u_max on the lattice: u_max (dt_LB/dx) / c_s, c_s = 1/sqrt(3).
+double mach_number(double u_max, double dx, double dt_lb);
+
+std::string format_setup_summary(const SetupFacts& f);
+std::vector<std::string> setup_warnings(const SetupFacts& f);
+
+}  // namespace lbm_coupling

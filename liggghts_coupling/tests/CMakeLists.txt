@@ -1,0 +1,51 @@
+# Tests of the coupling, run by ctest.
+#  - unit tests of the LIGGGHTS-free parts (gtest, no MPI);
+#  - end-to-end runs of the real liggghts-lbm on tiny LIGGGHTS scripts (run_e2e.py), under ${LBM_MPIRUN}.
+
+function(coupling_unit_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE lbm_coupling_core GTest::gtest_main)
+  add_test(NAME coupling_${name} COMMAND ${name})
+endfunction()
+
+coupling_unit_test(test_coupling_config)
+coupling_unit_test(test_time_stepping)
+coupling_unit_test(test_lattice_decomposition)
+coupling_unit_test(test_boundary_resolution)
+coupling_unit_test(test_setup_summary)
+coupling_unit_test(test_readme_examples)
+target_compile_definitions(test_readme_examples PRIVATE README_PATH="${PROJECT_SOURCE_DIR}/liggghts_coupling/README.md")
+
+# End-to-end: one ctest per case of run_e2e.py, each with its rank count.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_program(LIGGGHTS_EXECUTABLE liggghts DOC "plain LIGGGHTS, the reference of the mode-none test")
+function(coupling_e2e_test case ranks)
+  set(reference)
+  if(LIGGGHTS_EXECUTABLE)
+    set(reference --liggghts ${LIGGGHTS_EXECUTABLE})
+  endif()
+  add_test(NAME coupling_e2e_${case}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_e2e.py ${case} $<TARGET_FILE:liggghts-lbm>
+                   ${CMAKE_CURRENT_BINARY_DIR}/e2e ${reference} -- ${LBM_MPIRUN})
+  set_tests_properties(coupling_e2e_${case} PROPERTIES PROCESSORS ${ranks} LABELS e2e)
+endfunction()
+
+coupling_e2e_test(summary_np1 1)
+coupling_e2e_test(summary_np2 2)
+coupling_e2e_test(summary_np4 4)
+coupling_e2e_test(cuts_rounding_np4 4)
+coupling_e2e_test(grid_2x2x1_np4 4)
+coupling_e2e_test(periodic_default_np2 2)
+coupling_e2e_test(substeps_np1 1)
+coupling_e2e_test(error_newton_on 1)
+coupling_e2e_test(error_no_ghost_velocity 1)
+coupling_e2e_test(error_boundary_m 1)
+coupling_e2e_test(error_periodic_bc_on_wall_axis 1)
+coupling_e2e_test(error_wall_on_periodic_axis 1)
+coupling_e2e_test(error_time_step_np2 2)
+coupling_e2e_test(error_box_not_multiple_of_dx 1)
+coupling_e2e_test(error_unknown_keyword 1)
+coupling_e2e_test(clear_reregisters 1)
+if(LIGGGHTS_EXECUTABLE)
+  coupling_e2e_test(mode_none_matches_liggghts 2)
+endif()

@@ -1,0 +1,285 @@
+#!/usr/bin/env python3
+"""End-to-end tests: the real liggghts-lbm on the tiny LIGGGHTS scene scene.in.
+
+    run_e2e.py CASE LIGGGHTS_LBM WORKDIR [--liggghts PLAIN_LIGGGHTS] -- MPIRUN [MPIRUN ARGS...]
+
+Runs one case (see CASES; `run_e2e.py list` prints them) in WORKDIR/CASE and exits 0 if it passes; on failure it
+prints what was expected, what was seen, and the end of the run's output.
+"""
+import math
+import os
+import re
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+FIX = "fix lb all lbm_couple dx 5e-4 nu 1e-4 rho 1000 tau 0.62 every 10 u_max 0.01"
+COLUMNS = "f_lb[1] f_lb[2] f_lb[3] f_lb[4] f_lb[5] f_lb[6]"
+DEFAULTS = dict(BOUNDARY="f f f", NEWTON="off", COMMUNICATE="single vel yes", PROCESSORS="* * *", XHI="0.01", ZHI="0.02", FIX=FIX,
+                THERMO=COLUMNS, DUMP=COLUMNS)
+ERROR = "ERROR: Fix lbm_couple (id lb): "
+
+
+class Failure(Exception):
+    pass
+
+
+def check(condition, message):
+    if not condition:
+        raise Failure(message)
+
+
+def scene(**fields):
+    with open(os.path.join(HERE, "scene.in")) as f:
+        text = f.read()
+    for key, value in {**DEFAULTS, **fields}.items():
+        text = text.replace("@%s@" % key, value)
+    return text
+
+
+class Run:
+    def __init__(self, ctx, np, text, args=(), exe=None, name="in.scene"):
+        os.makedirs(ctx.workdir, exist_ok=True)
+        with open(os.path.join(ctx.workdir, name), "w") as f:
+            f.write(text)
+        cmd = ctx.mpirun + ["-np", str(np), exe or ctx.exe, "-in", name, "-echo", "none", "-log", "log.case"]
+        # errors="replace": on 1 error in 5 LIGGGHTS 3.8 prints a random "Comment from the off"/"Tip of the day"
+        # after the message through a dangling pointer (SpecialMessages::generate_message), i.e. garbage bytes.
+        p = subprocess.run(cmd + list(args), cwd=ctx.workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           text=True, errors="replace", timeout=300)
+        self.returncode, self.out, self.workdir = p.returncode, p.stdout, ctx.workdir
+        self.log = self.read("log.case")
+
+    def read(self, name):
+        path = os.path.join(self.workdir, name)
+        return open(path, errors="replace").read() if os.path.exists(path) else ""
+
+    def tail(self):
+        return "\n--- last lines of the output ---\n" + "\n".join(self.out.splitlines()[-25:])
+
+    def expect_success(self):
+        check(self.returncode == 0, "run failed with exit status %d%s" % (self.returncode, self.tail()))
+        check("WARNING: liggghts-lbm cannot hook" not in self.out, "clear hook inactive" + self.tail())
+
+    def expect_error(self, message):
+        check(self.returncode != 0, "run succeeded, expected the error: " + message + self.tail())
+        check(ERROR + message in self.out, "expected the error: %s%s%s" % (ERROR, message, self.tail()))
+
+
+def summary(out):
+    """The fields of the set-up summary the tests check: cells, processor grid, cuts, faces."""
+    m = re.search(r"^  lattice +(\d+) x (\d+) x (\d+) cells", out, re.M)
+    check(m, "no 'lattice' line in the summary")
+    cells = [int(g) for g in m.groups()]
+    m = re.search(r"^  processors +(\d+) x (\d+) x (\d+),", out, re.M)
+    check(m, "no 'processors' line in the summary")
+    procs = [int(g) for g in m.groups()]
+    cuts = []
+    for axis in "xyz":
+        m = re.search(r"^  cell cuts %s((?: \d+)+)$" % axis, out, re.M)
+        check(m, "no 'cell cuts %s' line in the summary" % axis)
+        cuts.append([int(c) for c in m.group(1).split()])
+    m = re.search(r"^  faces +(.*)$", out, re.M)
+    return dict(cells=cells, procs=procs, cuts=cuts, faces=m.group(1) if m else "")
+
+
+def expected_cuts(cells, procs):
+    # LIGGGHTS' uniform splits k/P; cut = round(split * N), halves away from zero as std::lround.
+    return [[int(math.floor(k * n / p + 0.5)) for k in range(p + 1)] for n, p in zip(cells, procs)]
+
+
+def check_summary(run, np, cells, procs=None):
+    s = summary(run.out)
+    check(s["cells"] == cells, "lattice %s, expected %s" % (s["cells"], cells))
+    check(s["procs"][0] * s["procs"][1] * s["procs"][2] == np, "processor grid %s for %d ranks" % (s["procs"], np))
+    if procs:
+        check(s["procs"] == procs, "processor grid %s, expected %s" % (s["procs"], procs))
+    check(s["cuts"] == expected_cuts(cells, s["procs"]),
+          "cuts %s, expected %s for grid %s" % (s["cuts"], expected_cuts(cells, s["procs"]), s["procs"]))
+    check(summary(run.log)["cuts"] == s["cuts"], "the log file's summary differs from the screen's")
+    return s
+
+
+def check_outputs_zero(run):
+    """Thermo columns f_lb[1..6] and the dump's per-atom f_lb[1..6] exist and are zero (no fluid yet)."""
+    lines = run.out.splitlines()
+    head = [i for i, l in enumerate(lines) if l.split()[:3] == ["Step", "Atoms", "KinEng"]]
+    check(head and len(lines[head[0]].split()) == 9, "thermo header without the 6 f_lb columns")
+    last = [l.split() for l in lines[head[0] + 1:] if re.match(r"^\s+\d+\s", l)][-1]
+    check(last[0] == "200" and last[1] == "8", "thermo line at step 200 with 8 atoms expected, got %s" % last)
+    check(all(float(v) == 0.0 for v in last[3:]), "f_lb[1..6] should be 0 before the fluid exists: %s" % last)
+    dump = [l.rstrip() for l in run.read("dump.scene").splitlines()]
+    header = "ITEM: ATOMS id x y z vx vy vz omegax omegay omegaz " + COLUMNS
+    check(header in dump, "dump without the columns " + COLUMNS)
+    atoms = dump[len(dump) - dump[::-1].index(header):]  # the last snapshot, step 200
+    check(len(atoms) == 8 and all(len(a.split()) == 16 for a in atoms), "dump without 8 atoms x 16 columns")
+    check(all(float(v) == 0.0 for a in atoms for v in a.split()[10:]), "per-atom f_lb not zero")
+
+
+CASES = {}
+
+
+def case(fn):
+    CASES[fn.__name__] = fn
+    return fn
+
+
+def summary_case(np):
+    def fn(ctx):
+        r = Run(ctx, np, scene())
+        r.expect_success()
+        check_summary(r, np, [20, 20, 40])
+        check_outputs_zero(r)
+        check("WARNING: fix lbm_couple (id lb): the smallest particle diameter 0.002 m is 4 cells" in r.out,
+              "missing the warning below 6 cells per diameter")
+    return fn
+
+
+for _np in (1, 2, 4):
+    CASES["summary_np%d" % _np] = summary_case(_np)
+
+
+@case
+def cuts_rounding_np4(ctx):
+    r = Run(ctx, 4, scene(PROCESSORS="1 1 4", ZHI="0.0195"))
+    r.expect_success()
+    s = check_summary(r, 4, [20, 20, 39], [1, 1, 4])
+    check(s["cuts"][2] == [0, 10, 20, 29, 39], "z cuts %s" % s["cuts"][2])
+
+
+@case
+def grid_2x2x1_np4(ctx):
+    r = Run(ctx, 4, scene(PROCESSORS="2 2 1"))
+    r.expect_success()
+    s = check_summary(r, 4, [20, 20, 40], [2, 2, 1])
+    check(s["cuts"] == [[0, 10, 20], [0, 10, 20], [0, 40]], "cuts %s" % s["cuts"])
+
+
+@case
+def periodic_default_np2(ctx):
+    r = Run(ctx, 2, scene(BOUNDARY="p p f", FIX=FIX + " bc zlo velocity 0 0 0.01 bc zhi outflow"))
+    r.expect_success()
+    faces = summary(r.out)["faces"]
+    check(faces == "xlo periodic, xhi periodic, ylo periodic, yhi periodic, zlo velocity (0 0 0.01 m/s), "
+                   "zhi outflow", "faces: " + faces)
+
+
+@case
+def substeps_np1(ctx):
+    r = Run(ctx, 1, scene(FIX="fix lb all lbm_couple dx 5e-4 nu 1e-3 rho 1000 dt 2.5e-6 substeps 4"))
+    r.expect_success()
+    check("  time        tau 0.53, dt_LB 2.5e-06 s = dt_DEM 1e-05 s / 4 substeps" in r.out, "time line" + r.tail())
+
+
+@case
+def error_newton_on(ctx):
+    Run(ctx, 1, scene(NEWTON="on")).expect_error(
+        "needs 'newton off': granular pair styles require it, and the fix sums its ghost-atom deposits itself "
+        "(reverse_comm_fix); put 'newton off' before the box is created")
+
+
+@case
+def error_no_ghost_velocity(ctx):
+    Run(ctx, 1, scene(COMMUNICATE="single")).expect_error(
+        "needs ghost atom velocities for the fluid to see particles of neighbour ranks: add 'communicate single "
+        "vel yes'")
+
+
+@case
+def error_boundary_m(ctx):
+    Run(ctx, 1, scene(BOUNDARY="f f m")).expect_error(
+        "LIGGGHTS boundary 'm' on face zlo shrink-wraps the box around the particles, but the lattice cannot "
+        "follow a moving box: use 'f' (wall) or 'p' (periodic) along z in the boundary command")
+
+
+@case
+def error_periodic_bc_on_wall_axis(ctx):
+    Run(ctx, 1, scene(FIX=FIX + " bc x periodic")).expect_error(
+        "'bc x periodic' needs LIGGGHTS to be periodic along x, but the boundary command gives 'f f': use 'p' "
+        "along x in the boundary command, or drop the bc (walls)")
+
+
+@case
+def error_wall_on_periodic_axis(ctx):
+    Run(ctx, 1, scene(BOUNDARY="p f f", FIX=FIX + " bc xlo wall")).expect_error(
+        "face xlo has bc 'wall' but LIGGGHTS is periodic along x (boundary p): drop the bc, or use 'f' along x "
+        "in the boundary command")
+
+
+@case
+def error_time_step_np2(ctx):
+    # The DEM step comes from the command line (-var), as with /usr/bin/liggghts.
+    Run(ctx, 2, scene(), args=["-var", "dt", "2e-5"]).expect_error(
+        "dt_LB = 0.0001 s (from tau 0.62, dx 0.0005 m, nu 0.0001 m^2/s) must equal every * dt_DEM = 10 * 2e-05 s "
+        "= 0.0002 s (to 1e-09 relative): use tau 0.74, or every 5 with tau 0.62, or 'timestep 1e-05' in the "
+        "input script")
+
+
+@case
+def error_box_not_multiple_of_dx(ctx):
+    Run(ctx, 1, scene(XHI="0.0102")).expect_error(
+        "box length along x (0.0102 m) is not an integer multiple of dx (0.0005 m): it holds 20.4 cells; use dx "
+        "0.00051 (20 cells) or 0.000485714285714 (21 cells), or a box length along x of 0.01 or 0.0105 m")
+
+
+@case
+def error_unknown_keyword(ctx):
+    Run(ctx, 1, scene(FIX=FIX + " viscosity 1e-6")).expect_error("unknown keyword 'viscosity'; valid keywords: ")
+
+
+@case
+def clear_reregisters(ctx):
+    # `clear` recreates LIGGGHTS' Modify; clear_hook.cpp registers lbm_couple again.
+    r = Run(ctx, 1, scene() + "\nclear\n" + scene())
+    r.expect_success()
+    check(r.out.count("fix lbm_couple (id lb): D3Q19") == 2, "expected two set-up summaries" + r.tail())
+
+
+@case
+def mode_none_matches_liggghts(ctx):
+    # mode none: trajectories identical to plain LIGGGHTS, dumped every 50 steps.
+    check(ctx.liggghts, "no plain liggghts executable given (--liggghts)")
+    plain = Run(ctx, 2, scene(FIX="", THERMO="", DUMP=""), exe=ctx.liggghts)
+    plain.expect_success()
+    reference = plain.read("dump.scene")
+    none = Run(ctx, 2, scene(FIX=FIX + " mode none", THERMO="", DUMP=""))
+    none.expect_success()
+    check("mode none" in none.out, "no summary in mode none")
+    check(none.read("dump.scene") == reference and reference.count("ITEM: TIMESTEP") == 5,
+          "mode none changes the trajectories")
+
+
+class Context:
+    def __init__(self, argv):
+        if "--" not in argv:
+            sys.exit(__doc__)
+        sep = argv.index("--")
+        args, self.mpirun = argv[:sep], argv[sep + 1:]
+        self.liggghts = None
+        if "--liggghts" in args:
+            i = args.index("--liggghts")
+            self.liggghts = args[i + 1]
+            del args[i:i + 2]
+        self.case, self.exe, workdir = args
+        self.exe = os.path.abspath(self.exe)
+        self.workdir = os.path.join(os.path.abspath(workdir), self.case)
+
+
+def main():
+    if sys.argv[1:] == ["list"]:
+        print("\n".join(CASES))
+        return 0
+    ctx = Context(sys.argv[1:])
+    if ctx.case not in CASES:
+        sys.exit("unknown case %s; cases: %s" % (ctx.case, " ".join(CASES)))
+    try:
+        CASES[ctx.case](ctx)
+    except Failure as f:
+        print("FAIL %s: %s" % (ctx.case, f))
+        return 1
+    print("PASS %s" % ctx.case)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,253 @@
+// Parser of `fix ID group lbm_couple ...`: one test per error message, matching the exact text, then the valid
+// calls pass and the defaults are those the README lists.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "coupling_config.h"
+#include "coupling_error.h"
+
+namespace lc = lbm_coupling;
+
+namespace {
+
+const std::vector<std::string> kRequired = {"dx", "5e-4", "nu", "1e-6", "rho", "1000", "tau", "0.6"};
+
+lc::CouplingConfig parse(const std::vector<std::string>& args) {
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  return lc::parse_coupling_args(static_cast<int>(argv.size()), argv.data());
+}
+
+// The required keywords followed by `extra`.
+lc::CouplingConfig parse_with(const std::vector<std::string>& extra) {
+  std::vector<std::string> args = kRequired;
+  args.insert(args.end(), extra.begin(), extra.end());
+  return parse(args);
+}
+
+std::string error_of(const std::vector<std::string>& args) {
+  try {
+    parse(args);
+  } catch (const lc::CouplingError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string error_with(const std::vector<std::string>& extra) {
+  std::vector<std::string> args = kRequired;
+  args.insert(args.end(), extra.begin(), extra.end());
+  return error_of(args);
+}
+
+}  // namespace
+
+// --- values of the scalar keywords ---
+
+TEST(CouplingConfig, MissingValue) {
+  EXPECT_EQ(error_of({"dx"}), "keyword 'dx' expects a length > 0 (m), got nothing");
+}
+TEST(CouplingConfig, NegativeDx) {
+  EXPECT_EQ(error_of({"dx", "-1"}), "keyword 'dx' expects a length > 0 (m), got '-1'");
+}
+TEST(CouplingConfig, NotANumber) {
+  EXPECT_EQ(error_of({"dx", "5e-4m"}), "keyword 'dx' expects a length > 0 (m), got '5e-4m'");
+}
+TEST(CouplingConfig, NonFiniteNumber) {
+  EXPECT_EQ(error_of({"dx", "inf"}), "keyword 'dx' expects a length > 0 (m), got 'inf'");
+}
+TEST(CouplingConfig, BadNu) {
+  EXPECT_EQ(error_of({"nu", "0"}), "keyword 'nu' expects a kinematic viscosity > 0 (m^2/s), got '0'");
+}
+TEST(CouplingConfig, BadRho) {
+  EXPECT_EQ(error_of({"rho", "-1000"}), "keyword 'rho' expects a density > 0 (kg/m^3), got '-1000'");
+}
+TEST(CouplingConfig, TauAtMostHalf) {
+  EXPECT_EQ(error_of({"tau", "0.4"}), "keyword 'tau' expects a number > 0.5, got '0.4'");
+  EXPECT_EQ(error_of({"tau", "0.5"}), "keyword 'tau' expects a number > 0.5, got '0.5'");
+}
+TEST(CouplingConfig, BadDt) {
+  EXPECT_EQ(error_of({"dt", "0"}), "keyword 'dt' expects a time step > 0 (s), got '0'");
+}
+TEST(CouplingConfig, BadEvery) {
+  EXPECT_EQ(error_with({"every", "0"}), "keyword 'every' expects an integer >= 1 (DEM steps per LBM step), got '0'");
+}
+TEST(CouplingConfig, NonIntegerSubsteps) {
+  EXPECT_EQ(error_with({"substeps", "1.5"}),
+            "keyword 'substeps' expects an integer >= 1 (LBM steps per DEM step), got '1.5'");
+}
+TEST(CouplingConfig, BadCollision) {
+  EXPECT_EQ(error_with({"collision", "srt"}), "keyword 'collision' expects bgk, trt or mrt, got 'srt'");
+}
+TEST(CouplingConfig, BadLes) {
+  EXPECT_EQ(error_with({"les", "-0.1"}), "keyword 'les' expects a Smagorinsky constant > 0, got '-0.1'");
+}
+TEST(CouplingConfig, BadMethod) {
+  EXPECT_EQ(error_with({"method", "ibm"}), "keyword 'method' expects psm or mem, got 'ibm'");
+}
+TEST(CouplingConfig, BadMode) {
+  EXPECT_EQ(error_with({"mode", "two_way"}), "keyword 'mode' expects two-way, one-way or none, got 'two_way'");
+}
+TEST(CouplingConfig, BadTorque) {
+  EXPECT_EQ(error_with({"torque", "1"}), "keyword 'torque' expects yes or no, got '1'");
+}
+TEST(CouplingConfig, BadBuoyancy) {
+  EXPECT_EQ(error_with({"buoyancy"}), "keyword 'buoyancy' expects yes or no, got nothing");
+}
+TEST(CouplingConfig, BadBodyForce) {
+  EXPECT_EQ(error_with({"body_force", "0", "0"}),
+            "keyword 'body_force' expects 3 numbers (fx fy fz in N/m^3), got nothing");
+}
+TEST(CouplingConfig, BadInit) {
+  EXPECT_EQ(error_with({"init", "-1"}), "keyword 'init' expects an integer >= 0 (fluid-only LBM steps), got '-1'");
+}
+TEST(CouplingConfig, BadOutputInterval) {
+  EXPECT_EQ(error_with({"output", "0", "out/fluid"}),
+            "keyword 'output' expects an integer >= 1 (LBM steps between outputs), got '0'");
+}
+TEST(CouplingConfig, MissingOutputPrefix) {
+  EXPECT_EQ(error_with({"output", "500"}), "keyword 'output' expects a file prefix after the interval, got nothing");
+}
+TEST(CouplingConfig, BadUmax) {
+  EXPECT_EQ(error_with({"u_max", "0"}), "keyword 'u_max' expects a speed > 0 (m/s), got '0'");
+}
+TEST(CouplingConfig, BadDiagnostics) {
+  EXPECT_EQ(error_with({"diagnostics", "-5"}),
+            "keyword 'diagnostics' expects an integer >= 0 (LBM steps between diagnostics, 0 = never), got '-5'");
+}
+
+// --- bc ---
+
+TEST(CouplingConfig, BcBadFace) {
+  EXPECT_EQ(error_with({"bc", "top", "wall"}),
+            "keyword 'bc' expects a face (xlo xhi ylo yhi zlo zhi) or an axis (x y z), got 'top'");
+}
+TEST(CouplingConfig, BcBadType) {
+  EXPECT_EQ(error_with({"bc", "zlo", "inlet"}),
+            "keyword 'bc zlo' expects wall, moving_wall, velocity, pressure, outflow or periodic, got 'inlet'");
+}
+TEST(CouplingConfig, BcAxisNotPeriodic) {
+  EXPECT_EQ(error_with({"bc", "x", "wall"}), "'bc x wall': an axis takes only 'periodic'; name a face (xlo or xhi) for 'wall'");
+}
+TEST(CouplingConfig, BcFacePeriodic) {
+  EXPECT_EQ(error_with({"bc", "ylo", "periodic"}),
+            "'bc ylo periodic': periodicity belongs to an axis, write 'bc y periodic'");
+}
+TEST(CouplingConfig, BcVelocityMissingComponent) {
+  EXPECT_EQ(error_with({"bc", "zlo", "velocity", "0", "0"}),
+            "keyword 'bc zlo velocity' expects 3 numbers (ux uy uz in m/s), got nothing");
+}
+TEST(CouplingConfig, BcMovingWallNormalVelocity) {
+  EXPECT_EQ(error_with({"bc", "zhi", "moving_wall", "0.1", "0", "0.2"}),
+            "'bc zhi moving_wall': the wall velocity must be tangential to the face (uz = 0), got uz = 0.2 m/s");
+}
+TEST(CouplingConfig, BcBadPressure) {
+  EXPECT_EQ(error_with({"bc", "xhi", "pressure", "high"}),
+            "keyword 'bc xhi pressure' expects a pressure (Pa, relative to the reference), got 'high'");
+}
+TEST(CouplingConfig, BcFaceGivenTwice) {
+  EXPECT_EQ(error_with({"bc", "xlo", "wall", "bc", "x", "periodic"}), "bc for face 'xlo' is given twice");
+}
+
+// --- structure ---
+
+TEST(CouplingConfig, UnknownKeyword) {
+  EXPECT_EQ(error_with({"viscosity", "1e-6"}),
+            "unknown keyword 'viscosity'; valid keywords: dx nu rho tau dt every substeps collision les method mode "
+            "torque buoyancy bc body_force init output u_max diagnostics");
+}
+TEST(CouplingConfig, KeywordGivenTwice) {
+  EXPECT_EQ(error_with({"every", "2", "every", "3"}), "keyword 'every' is given twice");
+}
+TEST(CouplingConfig, MissingDx) {
+  EXPECT_EQ(error_of({"nu", "1e-6", "rho", "1000", "tau", "0.6"}),
+            "missing required keyword 'dx' (lattice spacing, m)");
+}
+TEST(CouplingConfig, MissingNu) {
+  EXPECT_EQ(error_of({"dx", "5e-4", "rho", "1000", "tau", "0.6"}),
+            "missing required keyword 'nu' (kinematic viscosity, m^2/s)");
+}
+TEST(CouplingConfig, MissingRho) {
+  EXPECT_EQ(error_of({"dx", "5e-4", "nu", "1e-6", "tau", "0.6"}),
+            "missing required keyword 'rho' (fluid density, kg/m^3)");
+}
+TEST(CouplingConfig, TauAndDt) {
+  EXPECT_EQ(error_with({"dt", "1e-4"}), "give either 'tau' or 'dt', not both");
+}
+TEST(CouplingConfig, NeitherTauNorDt) {
+  EXPECT_EQ(error_of({"dx", "5e-4", "nu", "1e-6", "rho", "1000"}),
+            "missing keyword 'tau' (relaxation time) or 'dt' (LBM time step, s): give exactly one");
+}
+TEST(CouplingConfig, EveryAndSubsteps) {
+  EXPECT_EQ(error_with({"every", "2", "substeps", "3"}), "give either 'every' or 'substeps', not both");
+}
+
+// --- valid calls ---
+
+TEST(CouplingConfig, Defaults) {
+  const lc::CouplingConfig c = parse(kRequired);
+  EXPECT_EQ(c.dx, 5e-4);
+  EXPECT_EQ(c.nu, 1e-6);
+  EXPECT_EQ(c.rho, 1000);
+  ASSERT_TRUE(c.tau);
+  EXPECT_EQ(*c.tau, 0.6);
+  EXPECT_FALSE(c.dt);
+  EXPECT_EQ(c.every, 1);
+  EXPECT_EQ(c.substeps, 1);
+  EXPECT_EQ(c.collision, lc::Collision::trt);
+  EXPECT_FALSE(c.les);
+  EXPECT_EQ(c.method, lc::Method::psm);
+  EXPECT_EQ(c.mode, lc::Mode::two_way);
+  EXPECT_TRUE(c.torque);
+  EXPECT_TRUE(c.buoyancy);
+  for (const auto& bc : c.bc) EXPECT_FALSE(bc);
+  EXPECT_EQ(c.body_force, (std::array<double, 3>{0, 0, 0}));
+  EXPECT_EQ(c.init_steps, 0);
+  EXPECT_EQ(c.output_every, 0);
+  EXPECT_FALSE(c.u_max);
+  EXPECT_EQ(c.diagnostics_every, 100);
+}
+
+// The example line, every keyword.
+TEST(CouplingConfig, EveryKeyword) {
+  const lc::CouplingConfig c = parse_with({"every", "10", "collision", "mrt", "les", "0.1", "method", "mem", "mode",
+                                           "one-way", "torque", "no", "buoyancy", "no", "bc", "zlo", "velocity", "0",
+                                           "0", "0.01", "bc", "zhi", "outflow", "bc", "x", "periodic", "bc", "ylo",
+                                           "moving_wall", "0.02", "0", "0", "bc", "yhi", "pressure", "-5",
+                                           "body_force", "0", "0", "-9810", "init", "2000", "output", "500",
+                                           "out/fluid", "u_max", "0.05", "diagnostics", "0"});
+  EXPECT_EQ(c.every, 10);
+  EXPECT_EQ(c.collision, lc::Collision::mrt);
+  EXPECT_EQ(*c.les, 0.1);
+  EXPECT_EQ(c.method, lc::Method::mem);
+  EXPECT_EQ(c.mode, lc::Mode::one_way);
+  EXPECT_FALSE(c.torque);
+  EXPECT_FALSE(c.buoyancy);
+  EXPECT_EQ(c.bc[lc::zlo]->type, lc::BcType::velocity);
+  EXPECT_EQ(c.bc[lc::zlo]->velocity, (std::array<double, 3>{0, 0, 0.01}));
+  EXPECT_EQ(c.bc[lc::zhi]->type, lc::BcType::outflow);
+  EXPECT_EQ(c.bc[lc::xlo]->type, lc::BcType::periodic);
+  EXPECT_EQ(c.bc[lc::xhi]->type, lc::BcType::periodic);
+  EXPECT_EQ(c.bc[lc::ylo]->type, lc::BcType::moving_wall);
+  EXPECT_EQ(c.bc[lc::ylo]->velocity[0], 0.02);
+  EXPECT_EQ(c.bc[lc::yhi]->type, lc::BcType::pressure);
+  EXPECT_EQ(c.bc[lc::yhi]->pressure, -5);
+  EXPECT_EQ(c.body_force[2], -9810);
+  EXPECT_EQ(c.init_steps, 2000);
+  EXPECT_EQ(c.output_every, 500);
+  EXPECT_EQ(c.output_prefix, "out/fluid");
+  EXPECT_EQ(*c.u_max, 0.05);
+  EXPECT_EQ(c.diagnostics_every, 0);
+}
+
+TEST(CouplingConfig, DtAndSubsteps) {
+  const lc::CouplingConfig c = parse({"dx", "1e-3", "nu", "1e-6", "rho", "1000", "dt", "1e-4", "substeps", "4"});
+  EXPECT_FALSE(c.tau);
+  EXPECT_EQ(*c.dt, 1e-4);
+  EXPECT_EQ(c.substeps, 4);
+  EXPECT_EQ(c.every, 1);
+}
+
+TEST(CouplingConfig, ModeNone) { EXPECT_EQ(parse_with({"mode", "none"}).mode, lc::Mode::none); }

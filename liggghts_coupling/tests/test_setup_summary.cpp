@@ -1,0 +1,65 @@
+// The set-up summary lists what tests and users grep for, and warns below 6 cells per diameter and above Mach 0.1.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "setup_summary.h"
+
+namespace lc = lbm_coupling;
+
+namespace {
+
+lc::SetupFacts facts() {
+  lc::SetupFacts f;
+  f.fix_id = "lb";
+  f.config.dx = 5e-4;
+  f.config.nu = 1e-4;
+  f.config.rho = 1000;
+  f.config.tau = 0.62;
+  f.config.every = 10;
+  f.time = {1e-4, 0.62, 10, 1};
+  f.dt_dem = 1e-5;
+  f.lattice.cells = {20, 20, 40};
+  f.lattice.procs = {1, 2, 3};
+  f.lattice.cuts = {std::vector<int>{0, 20}, {0, 10, 20}, {0, 13, 27, 40}};
+  f.box_length = {0.01, 0.01, 0.02};
+  f.d_min = f.d_max = 0.003;  // 6 cells
+  return f;
+}
+
+}  // namespace
+
+TEST(SetupSummary, Lines) {
+  const std::string s = lc::format_setup_summary(facts());
+  EXPECT_NE(s.find("fix lbm_couple (id lb): D3Q19 lattice Boltzmann, mode two-way, method psm, collision trt"),
+            std::string::npos);
+  EXPECT_NE(s.find("  lattice     20 x 20 x 40 cells, dx 0.0005 m"), std::string::npos);
+  EXPECT_NE(s.find("  time        tau 0.62, dt_LB 0.0001 s = every 10 DEM steps of 1e-05 s"), std::string::npos);
+  EXPECT_NE(s.find("  processors  1 x 2 x 3"), std::string::npos);
+  EXPECT_NE(s.find("  cell cuts x 0 20\n  cell cuts y 0 10 20\n  cell cuts z 0 13 27 40\n"), std::string::npos);
+  EXPECT_NE(s.find("  particles   diameter 6 to 6 cells"), std::string::npos);
+}
+
+TEST(SetupSummary, NoWarningAtSixCellsAndLowMach) {
+  lc::SetupFacts f = facts();
+  f.config.u_max = 0.01;  // Mach 0.0035
+  EXPECT_TRUE(lc::setup_warnings(f).empty());
+}
+
+TEST(SetupSummary, WarnsBelowSixCellsPerDiameter) {
+  lc::SetupFacts f = facts();
+  f.d_min = 0.002;
+  const auto w = lc::setup_warnings(f);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0], "fix lbm_couple (id lb): the smallest particle diameter 0.002 m is 4 cells, below 6 cells per "
+                  "diameter: hydrodynamic forces will be inaccurate; use dx <= 0.000333333 m");
+}
+
+TEST(SetupSummary, WarnsAboveMachLimit) {
+  lc::SetupFacts f = facts();
+  f.config.u_max = 0.5;  // 0.5 m/s * 1e-4 s / 5e-4 m * sqrt(3) = 0.173
+  const auto w = lc::setup_warnings(f);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0], "fix lbm_couple (id lb): Mach number 0.173205 of u_max 0.5 m/s is above 0.1: compressibility "
+                  "errors grow as Ma^2; use a smaller tau or dt");
+}
