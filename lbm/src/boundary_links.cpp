@@ -14,6 +14,19 @@ double pressure_source(int i, double rho, const std::array<double, 3>& u) {
   const double usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
   return 2.0 * w[i] * rho * (1.0 + 4.5 * cu * cu - 1.5 * usq);
 }
+// Velocity of cell k in the swapped AA state (after an even sweep): slot m holds f*_inv(m), so the momentum is
+// -sum_m c_m slot_m.
+std::array<double, 3> swapped_velocity(const double* f, std::size_t s, std::size_t k) {
+  double rho = 0, jx = 0, jy = 0, jz = 0;
+  for (int m = 0; m < Q; ++m) {
+    const double v = f[m * s + k];
+    rho += v;
+    jx -= cx[m] * v;
+    jy -= cy[m] * v;
+    jz -= cz[m] * v;
+  }
+  return {jx / rho, jy / rho, jz / rho};
+}
 }  // namespace
 
 BoundaryLinks::BoundaryLinks(const LocalGrid& grid, const std::array<FaceCondition, 6>& faces,
@@ -49,22 +62,15 @@ BoundaryLinks::BoundaryLinks(const LocalGrid& grid, const std::array<FaceConditi
               break;
             }
             case FaceType::Pressure:
-              pressure_.push_back({kx, ky, i, fc.density, {0, 0, 0}});
-              break;
             case FaceType::Outflow: {
-              // The cells one layer inside, against the face normal: y - n and x - n.
-              Int3 yin{yx, yy, yz}, xin{x, y, z};
-              const int side = face % 2 == 0 ? -1 : 1;
-              yin[axis] -= side;
-              xin[axis] -= side;
               if (n[axis] < 2)
-                throw Error(std::string("outflow face ") + face_name(face) +
+                throw Error(std::string(to_string(fc.type)) + " face " + face_name(face) +
                             " needs at least 2 cells per rank along its normal");
-              if (kind(yin[0], yin[1], yin[2]) != CellKind::Fluid || kind(xin[0], xin[1], xin[2]) != CellKind::Fluid) {
-                bounce_.push_back({kx, ky, i, 0.0});  // an edge of the outflow face: no inside neighbour to copy
-                break;
-              }
-              outflow_.push_back({kx, ky, grid.index(xin[0], xin[1], xin[2]), grid.index(yin[0], yin[1], yin[2]), i});
+              Int3 x1{x, y, z};
+              x1[axis] -= face % 2 == 0 ? -1 : 1;
+              if (kind(x1[0], x1[1], x1[2]) != CellKind::Fluid) x1 = {x, y, z};  // no fluid inside: no extrapolation
+              const double rho_out = fc.type == FaceType::Outflow ? 1.0 : fc.density;
+              pressure_.push_back({kx, ky, grid.index(x1[0], x1[1], x1[2]), i, rho_out, {0, 0, 0}});
               break;
             }
           }
@@ -76,19 +82,10 @@ void BoundaryLinks::fill(double* f) {
   const std::size_t s = stride_;
   for (const Bounce& b : bounce_) f[b.i * s + b.y] = f[inv[b.i] * s + b.x] + b.shift;
   for (Pressure& p : pressure_) {
-    // x is in the swapped state: slot k holds f*_inv(k), so the momentum is -sum_k c_k slot_k.
-    double rho = 0, jx = 0, jy = 0, jz = 0;
-    for (int k = 0; k < Q; ++k) {
-      const double v = f[k * s + p.x];
-      rho += v;
-      jx -= cx[k] * v;
-      jy -= cy[k] * v;
-      jz -= cz[k] * v;
-    }
-    p.u = {jx / rho, jy / rho, jz / rho};
+    const std::array<double, 3> u0 = swapped_velocity(f, s, p.x), u1 = swapped_velocity(f, s, p.x1);
+    for (int a = 0; a < 3; ++a) p.u[a] = 1.5 * u0[a] - 0.5 * u1[a];
     f[p.i * s + p.y] = -f[inv[p.i] * s + p.x] + pressure_source(p.i, p.rho_out, p.u);
   }
-  for (const Outflow& o : outflow_) f[o.i * s + o.y] = f[o.i * s + o.y_in];
 }
 
 void BoundaryLinks::finish(double* f) {
@@ -96,7 +93,6 @@ void BoundaryLinks::finish(double* f) {
   for (const Bounce& b : bounce_) f[inv[b.i] * s + b.x] = f[b.i * s + b.y] + b.shift;
   for (const Pressure& p : pressure_)
     f[inv[p.i] * s + p.x] = -f[p.i * s + p.y] + pressure_source(p.i, p.rho_out, p.u);
-  for (const Outflow& o : outflow_) f[inv[o.i] * s + o.x] = f[inv[o.i] * s + o.x_in];
 }
 
 }  // namespace lbm

@@ -26,7 +26,7 @@ class BoundaryLinks {
                 const std::function<CellKind(int, int, int)>& kind);
   void fill(double* f);
   void finish(double* f);
-  std::size_t size() const { return bounce_.size() + pressure_.size() + outflow_.size(); }
+  std::size_t size() const { return bounce_.size() + pressure_.size(); }
 
  private:
   struct Bounce {  // halfway bounce-back, with the wall-velocity term -6 w_i rho0 c_i.u_w (Ladd 1994)
@@ -34,20 +34,18 @@ class BoundaryLinks {
     int i;
     double shift;
   };
-  struct Pressure {  // anti-bounce-back (Ginzburg 2008): f_inv(i) = -f*_i + 2 w_i rho_out (1 + 4.5 (c.u)^2 - 1.5 u^2)
-    std::size_t x, y;
+  // Anti-bounce-back (Ginzburg 2008): f_inv(i)(x) = -f*_i(x) + 2 w_i rho_out (1 + 4.5 (c.u)^2 - 1.5 u^2), with u the
+  // velocity extrapolated to the wall, 1.5 u(x) - 0.5 u(x - n). Fixes the density (pressure) on the wall and
+  // lets the velocity leave with zero normal gradient: the "do-nothing" outlet of incompressible CFD.
+  struct Pressure {
+    std::size_t x, y, x1;  // x1 = x - n, one layer inside
     int i;
     double rho_out;
-    std::array<double, 3> u;  // velocity of x when filled, reused when finishing
-  };
-  struct Outflow {  // zero normal gradient: copy from the cell one layer inside
-    std::size_t x, y, x_in, y_in;
-    int i;
+    std::array<double, 3> u;  // wall velocity estimated when filling, reused when finishing
   };
   std::size_t stride_;
   std::vector<Bounce> bounce_;
   std::vector<Pressure> pressure_;
-  std::vector<Outflow> outflow_;
 };
 
 }  // namespace lbm

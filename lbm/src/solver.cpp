@@ -13,6 +13,22 @@ namespace lbm {
 
 using namespace d3q19;
 
+namespace {
+// Which condition acts on a link that leaves through an edge of two faces. A velocity inlet wins, so that it
+// injects exactly rho0 u A whatever its neighbours; then walls (no slip at the corners of a lid or an outlet).
+int edge_precedence(FaceType t) {
+  switch (t) {
+    case FaceType::Velocity: return 5;
+    case FaceType::Wall: return 4;
+    case FaceType::MovingWall: return 3;
+    case FaceType::Pressure: return 2;
+    case FaceType::Outflow: return 1;
+    case FaceType::Periodic: return 0;
+  }
+  return 0;
+}
+}  // namespace
+
 struct Solver::Impl {
   kernel::Sweeps sweeps;
   kernel::SweepArgs args;
@@ -70,12 +86,12 @@ void Solver::rebuild_links() {
       else face = 2 * axis + (c[axis] < 0 ? 0 : 1);
     }
     if (face >= 0) {
-      // A stationary wall takes precedence at the edge between a wall and another condition.
+      // At an edge between two faces the one with the higher precedence acts (see edge_precedence).
       for (int axis = 0; axis < 3; ++axis) {
         const int cc = c[axis];
         if (!dec_.periodic[axis] && (cc < 0 || cc >= g[axis])) {
           const int f = 2 * axis + (cc < 0 ? 0 : 1);
-          if (cfg_.faces[f].type == FaceType::Wall) face = f;
+          if (edge_precedence(cfg_.faces[f].type) > edge_precedence(cfg_.faces[face].type)) face = f;
         }
       }
       return static_cast<CellKind>(static_cast<int>(CellKind::Face0) + face);

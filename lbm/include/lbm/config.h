@@ -13,8 +13,8 @@ enum class FaceType {
   Wall,        // halfway bounce-back, no slip
   MovingWall,  // halfway bounce-back with wall velocity (Ladd 1994): tangential velocity drives the flow
   Velocity,    // velocity inlet: bounce-back with the inflow velocity; injects exactly rho0*u per face cell and step
-  Pressure,    // pressure outlet: anti-bounce-back to the density rho_out (Ginzburg 2008)
-  Outflow,     // zero normal gradient: populations entering from outside copied from the neighbour cell
+  Pressure,    // pressure outlet: anti-bounce-back to the density rho_out (Ginzburg 2008), velocity free
+  Outflow,     // open outlet at the reference pressure (rho 1): a Pressure face whose density need not be given
 };
 
 enum Face { XLO = 0, XHI = 1, YLO = 2, YHI = 3, ZLO = 4, ZHI = 5 };
