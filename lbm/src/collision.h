@@ -5,6 +5,7 @@
 // becomes constants. Options that a scene does not use (forcing, LES) are template parameters: when off, their
 // code is not compiled into the sweep at all.
 #include <cmath>
+#include <cstddef>
 
 #include "lbm/d3q19.h"
 
@@ -114,7 +115,7 @@ struct Bgk {
   Force force;
   Les les;
 
-  void operator()(Block& f, int n) const {
+  void operator()(Block& f, int n, std::size_t /*k0*/) const {
     double rho[kBlock], ux[kBlock], uy[kBlock], uz[kBlock], t[kBlock];
     block_moments(f, n, force, rho, ux, uy, uz);
     block_tau(f, n, tau, les, rho, ux, uy, uz, t);
@@ -145,7 +146,7 @@ struct Trt {
   Force force;
   Les les;
 
-  void operator()(Block& f, int n) const {
+  void operator()(Block& f, int n, std::size_t /*k0*/) const {
     double rho[kBlock], ux[kBlock], uy[kBlock], uz[kBlock], t[kBlock], op[kBlock], om[kBlock];
     block_moments(f, n, force, rho, ux, uy, uz);
     block_tau(f, n, tau, les, rho, ux, uy, uz, t);

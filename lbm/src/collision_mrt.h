@@ -104,7 +104,7 @@ struct Mrt {
   Force force;
   Les les;
 
-  void operator()(Block& f, int n) const {
+  void operator()(Block& f, int n, std::size_t /*k0*/) const {
     using namespace mrt;
     double rho[kBlock], ux[kBlock], uy[kBlock], uz[kBlock], t[kBlock], sp[kBlock], sm[kBlock];
     double g[Q][kBlock];  // f - f_eq

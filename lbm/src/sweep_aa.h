@@ -41,7 +41,7 @@ inline void sweep_block(double* f, std::size_t s, const std::array<std::ptrdiff_
     const double* src = Odd ? f + inv[i] * s + k0 - offset[i] : f + i * s + k0;
     for (int j = 0; j < n; ++j) b[i][j] = src[j];
   }
-  collide(b, n);
+  collide(b, n, k0);  // k0 lets an operator find per-cell data (e.g. solid fractions)
   LBM_UNROLL for (int i = 0; i < Q; ++i) {
     double* dst = Odd ? f + i * s + k0 + offset[i] : f + inv[i] * s + k0;
     for (int j = 0; j < n; ++j) dst[j] = b[i][j];
