@@ -8,6 +8,8 @@
 #include "halo_exchange.h"
 #include "lbm/d3q19.h"
 #include "make_sweeps.h"
+#include "make_sweeps_psm.h"
+#include "lbm/particles.h"
 
 namespace lbm {
 
@@ -36,6 +38,7 @@ struct Solver::Impl {
   std::unique_ptr<HaloExchange> halo;
   std::unique_ptr<BoundaryLinks> links;
   std::function<bool(int, int, int)> is_solid;  // global indices, wrapped on periodic axes
+  ParticleCoupling* particles = nullptr;        // set_particles(); null: plain sweeps
 };
 
 Solver::Solver(MPI_Comm comm, const Decomposition& dec, const FluidConfig& cfg)
@@ -148,6 +151,7 @@ void Solver::initialise_uniform(double rho, const std::array<double, 3>& u) {
 }
 
 void Solver::step() {
+  if (impl_->particles) impl_->particles->map(grid_, cfg_.tau);  // PSM: coverage and B of this step
   impl_->args.f = f_.data();
   if (parity() == 0) {
     impl_->sweeps.even(impl_->args);
@@ -159,7 +163,7 @@ void Solver::step() {
     impl_->links->finish(f_.data());
   }
   ++time_;
-  if (cfg_.diagnostics_every > 0 && time_ % cfg_.diagnostics_every == 0) check_stability();
+  if (cfg_.diagnostics_every > 0 && time_ % cfg_.diagnostics_every == 0) last_diagnostics_ = check_stability();
 }
 
 void Solver::run(long steps) {
@@ -269,9 +273,9 @@ Diagnostics Solver::diagnostics() const {
   return d;
 }
 
-void Solver::check_stability() const {
+Diagnostics Solver::check_stability() const {
   const Diagnostics d = diagnostics();
-  if (d.finite && d.max_mach <= cfg_.mach_limit) return;
+  if (d.finite && d.max_mach <= cfg_.mach_limit) return d;
   std::ostringstream msg;
   msg << "fluid unstable at step " << time_ << ": cell (" << d.worst_cell[0] << ", " << d.worst_cell[1] << ", "
       << d.worst_cell[2] << ") ";
@@ -286,6 +290,13 @@ void Solver::check_stability() const {
   else
     msg << "velocity too high for the lattice (compressibility limit); lower the velocity (smaller dt) or refine";
   throw InstabilityError(msg.str(), time_, d.worst_cell);
+}
+
+// ---- Particle coupling (partially saturated cells) ----
+
+void Solver::set_particles(ParticleCoupling* pc) {
+  impl_->particles = pc;
+  impl_->sweeps = pc ? kernel::make_sweeps_psm(cfg_, pc) : kernel::make_sweeps(cfg_);
 }
 
 }  // namespace lbm

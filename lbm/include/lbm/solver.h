@@ -18,6 +18,8 @@
 
 namespace lbm {
 
+class ParticleCoupling;  // lbm/particles.h
+
 // A run stopped because the fluid blew up: where, when and the likely cause are in what().
 struct InstabilityError : Error {
   InstabilityError(const std::string& msg, long step, Int3 cell) : Error(msg), step(step), cell(cell) {}
@@ -69,8 +71,11 @@ class Solver {
 
   // Collective over the communicator.
   Diagnostics diagnostics() const;
-  // Collective: throws InstabilityError (same message on every rank) on NaN/Inf or Mach above the limit.
-  void check_stability() const;
+  // Collective: throws InstabilityError (same message on every rank) on NaN/Inf or Mach above the limit,
+  // else returns the diagnostics it computed.
+  Diagnostics check_stability() const;
+  // The diagnostics of the last check made by step() (every config().diagnostics_every steps).
+  const Diagnostics& last_diagnostics() const { return last_diagnostics_; }
 
   // Raw state, for checkpoints: population i of padded cell k at populations()[i*grid().stride() + k].
   double* populations() { return f_.data(); }
@@ -78,6 +83,12 @@ class Solver {
   int parity() const { return static_cast<int>(time_ & 1); }
   // After populations() were overwritten (restart): set the step counter and re-establish ghost/boundary data.
   void restore(long time);
+
+  // ---- Particle coupling (partially saturated cells; lbm/particles.h) ----
+  // Attaches particles (nullptr detaches them): the sweeps switch to the PSM instantiation of the same fluid
+  // operator, and each step() maps pc's particles to the cells before its sweep and leaves the step's
+  // hydrodynamic forces in pc. Without particles the plain sweeps run, unchanged. pc must outlive the attachment.
+  void set_particles(ParticleCoupling* pc);
 
  private:
   struct Impl;
@@ -92,6 +103,7 @@ class Solver {
   std::vector<double> f_;
   std::vector<std::uint8_t> solid_;  // padded layout
   std::unique_ptr<Impl> impl_;
+  Diagnostics last_diagnostics_;
 };
 
 }  // namespace lbm

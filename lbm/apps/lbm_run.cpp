@@ -1,0 +1,137 @@
+// lbm-run: runs a fluid-only scene file (see scene_file.h) on any number of ranks.
+//
+//   mpirun -np 2 build/bin/lbm-run inputs/fluid/sphere_channel.scene
+//
+// Prints the set-up, a diagnostics line every N steps, writes HDF5 + XDMF snapshots and checkpoints. An unstable
+// run stops with the step, the cell and the likely cause, after writing the last state (exit code 3).
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "lbm/solver.h"
+#include "lbm/solver_io.h"
+#include "lbm/units.h"
+#include "lbm/voxel_mask.h"
+#include "scene_file.h"
+
+using namespace lbm;
+
+namespace {
+
+int g_rank = 0;
+
+template <class... Args>
+void say(const char* fmt, Args... args) {
+  if (g_rank == 0) {
+    std::printf(fmt, args...);
+    std::fflush(stdout);
+  }
+}
+
+std::function<bool(int, int, int)> solid_function(const app::Scene& scene) {
+  std::vector<std::pair<VoxelMask, Int3>> masks;
+  for (const auto& m : scene.masks) masks.emplace_back(read_voxel_mask(m.file), m.offset);
+  const auto spheres = scene.spheres;
+  return [spheres, masks](int x, int y, int z) {
+    for (const auto& s : spheres) {
+      const double dx = x + 0.5 - s.centre[0], dy = y + 0.5 - s.centre[1], dz = z + 0.5 - s.centre[2];
+      if (dx * dx + dy * dy + dz * dz <= s.radius * s.radius) return true;
+    }
+    for (const auto& [mask, off] : masks) {
+      const int mx = x - off[0], my = y - off[1], mz = z - off[2];
+      if (mx >= 0 && my >= 0 && mz >= 0 && mx < mask.size[0] && my < mask.size[1] && mz < mask.size[2] &&
+          mask.at(mx, my, mz))
+        return true;
+    }
+    return false;
+  };
+}
+
+int run(const std::string& path) {
+  app::Scene scene = app::read_scene(path);
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  OutputUnits out_units;
+  if (scene.si) {
+    const Units units(UnitsInput{scene.dx, scene.nu, scene.rho, scene.fluid.tau, 0, 0});
+    out_units.length = units.dx();
+    out_units.velocity = units.velocity_to_si(1.0);
+    out_units.pressure = units.pressure_difference_to_si(1.0);
+    out_units.time = units.dt();
+    say("%s\n", units.summary().c_str());
+  }
+  std::array<bool, 3> periodic{};
+  for (int a = 0; a < 3; ++a) periodic[a] = scene.fluid.faces[2 * a].type == FaceType::Periodic;
+  const Int3 procs = scene.procs[0] > 0 ? scene.procs : Decomposition::balanced_procs(ranks, scene.size);
+  Solver solver(MPI_COMM_WORLD, Decomposition::uniform(scene.size, procs, periodic), scene.fluid);
+  if (!scene.spheres.empty() || !scene.masks.empty()) solver.set_solid(solid_function(scene));
+  const auto u0 = scene.initial_velocity;
+  solver.initialise_uniform(1.0, u0);
+  if (!scene.restart_file.empty()) load_checkpoint(solver, scene.restart_file);
+
+  say("lbm-run: %s: lattice %d x %d x %d on %d ranks (%d x %d x %d), sweep %s, tau %.4f, nu %.5f (lattice)\n",
+      path.c_str(), scene.size[0], scene.size[1], scene.size[2], ranks, procs[0], procs[1], procs[2],
+      solver.sweep_name().c_str(), scene.fluid.tau, (scene.fluid.tau - 0.5) / 3);
+  for (int f = 0; f < 6; ++f) say("lbm-run:   face %s: %s\n", face_name(f), to_string(scene.fluid.faces[f].type));
+
+  std::unique_ptr<FluidOutput> output;
+  if (scene.output_every > 0) output = std::make_unique<FluidOutput>(solver, scene.output_prefix, out_units);
+  const double m0 = solver.diagnostics().mass;
+  const long n_diag = scene.fluid.diagnostics_every;
+  const long end = solver.time() + scene.steps;
+  if (output && solver.time() % scene.output_every == 0) output->write();
+  say("%10s %16s %12s %12s %12s %12s %10s\n", "step", "mass", "drift", "momentum_x", "momentum_y", "momentum_z",
+      "max_Mach");
+  const double t0 = MPI_Wtime();
+  try {
+    while (solver.time() < end) {
+      solver.step();
+      const long t = solver.time();
+      if (n_diag > 0 && t % n_diag == 0) {
+        const Diagnostics& d = solver.last_diagnostics();
+        say("%10ld %16.8f %12.3e %12.4e %12.4e %12.4e %10.4f\n", t, d.mass, (d.mass - m0) / m0, d.momentum[0],
+            d.momentum[1], d.momentum[2], d.max_mach);
+      }
+      if (output && t % scene.output_every == 0) output->write();
+      if (scene.checkpoint_every > 0 && t % scene.checkpoint_every == 0) save_checkpoint(solver, scene.checkpoint_file);
+    }
+  } catch (const InstabilityError& e) {
+    FluidOutput last(solver, scene.output_prefix.empty() ? "lbm_last_state" : scene.output_prefix + "_unstable",
+                     out_units);
+    last.write();
+    say("lbm-run: ERROR: %s\nlbm-run: the last state is in %s (open %s in ParaView)\n", e.what(),
+        last.last_file().c_str(), last.xdmf_file().c_str());
+    return 3;
+  }
+  const double seconds = MPI_Wtime() - t0;
+  if (scene.checkpoint_every > 0) save_checkpoint(solver, scene.checkpoint_file);
+  const double cells = double(scene.size[0]) * scene.size[1] * scene.size[2];
+  say("lbm-run: %ld steps in %.2f s: %.1f MLUPS\n", scene.steps, seconds, cells * scene.steps / seconds / 1e6);
+  if (output) say("lbm-run: fluid snapshots: %s (open in ParaView)\n", output->xdmf_file().c_str());
+  if (scene.checkpoint_every > 0) say("lbm-run: checkpoint: %s\n", scene.checkpoint_file.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
+  int code = 0;
+  if (argc != 2) {
+    say("usage: lbm-run SCENE_FILE   (keywords: see lbm/apps/scene_file.h)\n");
+    code = 2;
+  } else {
+    try {
+      code = run(argv[1]);
+    } catch (const std::exception& e) {
+      say("lbm-run: ERROR: %s\n", e.what());
+      code = 2;
+    }
+  }
+  MPI_Finalize();
+  return code;
+}

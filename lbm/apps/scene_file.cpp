@@ -1,0 +1,170 @@
+#include "scene_file.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "lbm/error.h"
+
+namespace lbm::app {
+
+namespace {
+
+class LineReader {
+ public:
+  LineReader(std::string where, std::istringstream& in, std::string keyword)
+      : where_(std::move(where)), in_(in), keyword_(std::move(keyword)) {}
+
+  [[noreturn]] void fail(const std::string& what) const { throw Error(where_ + ": " + keyword_ + ": " + what); }
+
+  double number(const char* what) {
+    std::string token;
+    if (!(in_ >> token)) fail(std::string("expects ") + what);
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(token, &used);
+    } catch (...) {
+      used = 0;
+    }
+    if (used != token.size()) fail(std::string("expects ") + what + ", got '" + token + "'");
+    return v;
+  }
+  long integer(const char* what, long min) {
+    const double v = number(what);
+    if (v != static_cast<long>(v) || v < min)
+      fail(std::string("expects ") + what + " (an integer >= " + std::to_string(min) + ")");
+    return static_cast<long>(v);
+  }
+  std::string word(const char* what) {
+    std::string token;
+    if (!(in_ >> token)) fail(std::string("expects ") + what);
+    return token;
+  }
+  bool more() {
+    in_ >> std::ws;
+    return !in_.eof();
+  }
+  void done() {
+    std::string extra;
+    if (in_ >> extra) fail("unexpected '" + extra + "' at the end of the line");
+  }
+
+ private:
+  std::string where_;
+  std::istringstream& in_;
+  std::string keyword_;
+};
+
+int face_index(const std::string& name) {
+  static const char* names[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+  for (int f = 0; f < 6; ++f)
+    if (name == names[f]) return f;
+  return -1;
+}
+
+void read_face(LineReader& r, Scene& s) {
+  const std::string name = r.word("a face (xlo xhi ylo yhi zlo zhi, or x y z)");
+  const std::string type = r.word("a type (periodic wall moving_wall velocity pressure outflow)");
+  if (name == "x" || name == "y" || name == "z") {
+    if (type != "periodic") r.fail("an axis (" + name + ") takes only the type periodic, got '" + type + "'");
+    const int axis = name[0] - 'x';
+    s.fluid.faces[2 * axis].type = s.fluid.faces[2 * axis + 1].type = FaceType::Periodic;
+    return;
+  }
+  const int f = face_index(name);
+  if (f < 0) r.fail("unknown face '" + name + "' (expected xlo xhi ylo yhi zlo zhi, or x y z)");
+  FaceCondition& c = s.fluid.faces[f];
+  if (type == "periodic") r.fail("periodic is set per axis: face " + name.substr(0, 1) + " periodic");
+  else if (type == "wall") c.type = FaceType::Wall;
+  else if (type == "outflow") c.type = FaceType::Outflow;
+  else if (type == "pressure") {
+    c.type = FaceType::Pressure;
+    c.density = r.number("the lattice density of the pressure face");
+  } else if (type == "moving_wall" || type == "velocity") {
+    c.type = type == "velocity" ? FaceType::Velocity : FaceType::MovingWall;
+    for (double& v : c.velocity) v = r.number("three velocity components");
+  } else {
+    r.fail("unknown type '" + type + "' (expected periodic wall moving_wall velocity pressure outflow)");
+  }
+}
+
+}  // namespace
+
+Scene read_scene(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw Error("cannot open scene file '" + path + "'");
+  Scene s;
+  s.fluid.collision = CollisionModel::TRT;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(file, line)) {
+    ++lineno;
+    line = line.substr(0, line.find('#'));
+    std::istringstream in(line);
+    std::string key;
+    if (!(in >> key)) continue;
+    LineReader r(path + ":" + std::to_string(lineno), in, key);
+    if (key == "size") {
+      for (int& n : s.size) n = static_cast<int>(r.integer("three cell counts", 1));
+    } else if (key == "collision") {
+      const std::string m = r.word("bgk, trt or mrt");
+      if (m == "bgk") s.fluid.collision = CollisionModel::BGK;
+      else if (m == "trt") s.fluid.collision = CollisionModel::TRT;
+      else if (m == "mrt") s.fluid.collision = CollisionModel::MRT;
+      else r.fail("expects bgk, trt or mrt, got '" + m + "'");
+    } else if (key == "tau") {
+      s.fluid.tau = r.number("the relaxation time (> 0.5)");
+    } else if (key == "magic") {
+      s.fluid.trt_magic = r.number("the TRT magic parameter (> 0)");
+    } else if (key == "les") {
+      s.fluid.smagorinsky = r.number("the Smagorinsky constant");
+    } else if (key == "body_force") {
+      for (double& f : s.fluid.body_force) f = r.number("three force components");
+    } else if (key == "face") {
+      read_face(r, s);
+    } else if (key == "sphere") {
+      Sphere sp{};
+      for (double& c : sp.centre) c = r.number("centre x y z and radius");
+      sp.radius = r.number("centre x y z and radius");
+      if (sp.radius <= 0) r.fail("radius must be > 0");
+      s.spheres.push_back(sp);
+    } else if (key == "mask") {
+      MaskPlacement m;
+      m.file = r.word("a voxel mask file");
+      if (r.more())
+        for (int& o : m.offset) o = static_cast<int>(r.integer("an offset OX OY OZ", -1000000000));
+      s.masks.push_back(m);
+    } else if (key == "velocity") {
+      for (double& u : s.initial_velocity) u = r.number("three velocity components");
+    } else if (key == "steps") {
+      s.steps = r.integer("the number of steps", 0);
+    } else if (key == "diagnostics") {
+      s.fluid.diagnostics_every = static_cast<int>(r.integer("steps between diagnostics", 0));
+    } else if (key == "output") {
+      s.output_every = r.integer("steps between outputs", 1);
+      s.output_prefix = r.word("an output prefix");
+    } else if (key == "checkpoint") {
+      s.checkpoint_every = r.integer("steps between checkpoints", 1);
+      s.checkpoint_file = r.word("a checkpoint file");
+    } else if (key == "restart") {
+      s.restart_file = r.word("a checkpoint file");
+    } else if (key == "procs") {
+      for (int& p : s.procs) p = static_cast<int>(r.integer("three rank counts", 1));
+    } else if (key == "si") {
+      s.si = true;
+      s.dx = r.number("dx (m), nu (m^2/s), rho (kg/m^3)");
+      s.nu = r.number("dx (m), nu (m^2/s), rho (kg/m^3)");
+      s.rho = r.number("dx (m), nu (m^2/s), rho (kg/m^3)");
+    } else {
+      r.fail("unknown keyword");
+    }
+    r.done();
+  }
+  const std::string where = path + ": ";
+  if (s.size[0] == 0) throw Error(where + "size: required (size NX NY NZ)");
+  if (s.steps < 0) throw Error(where + "steps: required (steps N)");
+  s.fluid.validate();
+  return s;
+}
+
+}  // namespace lbm::app
