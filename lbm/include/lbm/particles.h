@@ -1,0 +1,100 @@
+#pragma once
+// Particles seen by the fluid through partially saturated cells (PSM; Noble & Torczynski 1998, Int. J. Mod. Phys.
+// C 9, 1189). A cell covered by solid fraction eps relaxes towards the local solid velocity with the weight
+// B(eps, tau); the momentum the solid operator puts into the fluid is the hydrodynamic force on the particle.
+//
+// Coordinates are lattice units in the GLOBAL lattice: global cell (i, j, k) spans [i, i+1) x [j, j+1) x [k, k+1),
+// its centre at (i + 1/2, j + 1/2, k + 1/2). No periodic wrapping is done here: the caller passes every image of a
+// particle that may overlap this rank's cells (the LIGGGHTS coupling passes owned and ghost atoms, whose ghost
+// images already sit beyond the periodic faces).
+//
+// Use: ParticleCoupling pc(options); solver.set_particles(&pc); then before each solver.step() update
+// pc.particles() (positions, velocities) and after it read pc.force(n), pc.torque(n): the hydrodynamic force and
+// torque of that step on particle n, in lattice units (Units::force_to_si, torque_to_si convert them).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "lbm/grid.h"
+
+namespace lbm {
+
+struct Particle {
+  std::array<double, 3> x{};      // centre [cells]
+  std::array<double, 3> v{};      // velocity [cells/step]
+  std::array<double, 3> omega{};  // angular velocity [1/step]
+  double radius = 0;              // [cells]
+  long id = 0;                    // the caller's tag, not used by the fluid
+};
+
+// Weighting B of the solid operator in a cell of solid fraction eps (Noble & Torczynski 1998; the two forms
+// compared by Rettinger & Ruede 2017, Comput. Fluids 154, sec. 2.3, and Owen, Leonardi & Feng 2011, IJNME 87):
+//   Fraction: B1 = eps
+//   Viscous:  B2 = eps (tau - 1/2) / ((1 - eps) + (tau - 1/2))
+enum class PsmWeighting { Fraction, Viscous };
+
+// Solid collision operator Omega^s_i (the variants of Rettinger & Ruede 2017, sec. 2.3):
+//   Noble:         f_inv(i) - f_i + feq_i(rho, u_s) - feq_inv(i)(rho, u)   (Noble & Torczynski 1998; the thesis'
+//                  eq 3-59 misprints the first term as f_i)
+//   Superposition: feq_i(rho, u_s) - f_i + (1 - omega)(f_i - feq_i(rho, u)) (Holdych 2003, used by Owen et al. 2011)
+// Both put the momentum rho (u_s - u) into the fluid and conserve mass.
+enum class PsmSolidOperator { Noble, Superposition };
+
+struct PsmOptions {
+  PsmWeighting weighting = PsmWeighting::Viscous;
+  PsmSolidOperator solid_operator = PsmSolidOperator::Noble;
+  // Solid fraction of a cell cut by a sphere surface: sampled at subcells^3 points (>= 1), or, with 0, the
+  // closed-form estimate eps = clamp(r + 1/2 - |x_cell - x_p|, 0, 1) (exact for a plane through the cell centre
+  // normal to an axis; cheap, noisier forces).
+  int subcells = 8;
+};
+
+// A cell covered by particles: at most kMaxPerCell of them (the largest fractions are kept).
+inline constexpr int kMaxParticlesPerCell = 4;
+struct CellCoverage {
+  std::array<double, 3> centre{};                 // global cell centre [cells]
+  int count = 0;
+  std::array<int, kMaxParticlesPerCell> particle{};  // indices into the particle list
+  std::array<double, kMaxParticlesPerCell> eps{};    // solid fraction of each (total capped at 1)
+  std::array<double, kMaxParticlesPerCell> B{};      // weight of each: B(eps_total, tau) * eps_n / eps_total
+};
+
+class ParticleCoupling {
+ public:
+  explicit ParticleCoupling(const PsmOptions& options = {});
+  const PsmOptions& options() const { return options_; }
+
+  // The particles of the next step; change them freely between steps.
+  std::vector<Particle>& particles() { return particles_; }
+  const std::vector<Particle>& particles() const { return particles_; }
+
+  // Hydrodynamic force [lattice] and torque about the centre [lattice] of the last step on particle n.
+  std::array<double, 3> force(std::size_t n) const { return {ft_[6 * n], ft_[6 * n + 1], ft_[6 * n + 2]}; }
+  std::array<double, 3> torque(std::size_t n) const { return {ft_[6 * n + 3], ft_[6 * n + 4], ft_[6 * n + 5]}; }
+
+  // Solid fraction of each interior cell of grid at the last mapping, dense order (LocalGrid::interior_index).
+  std::vector<double> solid_fraction(const LocalGrid& grid) const;
+
+  // ---- used by the solver's PSM sweep (lbm/src/collision_psm.h) ----
+  // Maps the particles to the interior cells of grid (coverage, B) and zeroes the forces. Called by
+  // Solver::step() before each sweep.
+  void map(const LocalGrid& grid, double tau);
+  // Per padded cell of the mapped grid: index into coverage(), or -1 when no particle covers it.
+  const std::int32_t* slots() const { return slot_.data(); }
+  const CellCoverage* coverage() const { return cover_.data(); }
+  double* force_torque() { return ft_.data(); }  // 6 per particle: fx fy fz tx ty tz
+
+ private:
+  PsmOptions options_;
+  std::vector<Particle> particles_;
+  std::vector<std::int32_t> slot_;
+  std::vector<CellCoverage> cover_;
+  std::vector<double> ft_;
+  std::size_t mapped_cells_ = 0;  // padded size of the grid slot_ was built for
+};
+
+// Volume fraction of the cube [c - 1/2, c + 1/2]^3 (a lattice cell, centre c) inside the sphere (x, r), by
+// sampling n^3 points (n >= 1) or, for n = 0, the closed-form estimate of PsmOptions::subcells.
+double cell_solid_fraction(const std::array<double, 3>& c, const std::array<double, 3>& x, double r, int n);
+
+}  // namespace lbm

@@ -1,0 +1,112 @@
+#pragma once
+// Partially saturated cells (Noble & Torczynski 1998) as a policy around any fluid collision operator:
+//
+//   f*_i = f_i + (1 - B) Omega^f_i + sum_n B_n Omega^s_{n,i},    B = sum_n B_n        (thesis eq 3-57)
+//
+// Omega^f is the fluid operator (BGK/TRT/MRT with its forcing and LES) applied to the block as usual; in cells
+// that a particle covers it is blended with the solid operator of each particle n (lbm/particles.h lists the
+// variants and the weightings; B_n comes precomputed from ParticleCoupling::map). Blocks without a covered cell
+// run the plain fluid operator: one load of 16 slot indices is the whole cost there.
+//
+// Hydrodynamic force on particle n, from the momentum its solid operator puts into the fluid during this
+// collision (thesis eq 3-60, in lattice units; the 3D conversion to SI is Units::force_to_si, rho0 dx^4/dt^2):
+//   F_n = - sum_cells B_n sum_i Omega^s_{n,i} c_i,      T_n = sum_cells (x_cell - x_n) x F_n,cell      (eq 3-61)
+// The sign: Omega^s puts rho (u_s - u) into the fluid, so a particle moving faster than the fluid is slowed.
+//
+// AA pattern: the sweep hands the collision the pre-collision populations in natural order (b[i] = f_i) in both
+// the even and the odd sweep, so this operator, the force it extracts and the cell's B and u_s do not depend on
+// the parity of the step.
+#include <cstdint>
+
+#include "collision.h"
+#include "lbm/particles.h"
+
+namespace lbm::kernel {
+
+template <class Fluid, PsmSolidOperator Op>
+struct Psm {
+  Fluid fluid;
+  double omega;          // 1/tau of the fluid, for the superposition operator
+  ParticleCoupling* pc;  // mapped coverage (read) and force/torque accumulators (written)
+
+  void operator()(Block& f, int n, std::size_t k0) const {
+    const std::int32_t* slot = pc->slots() + k0;
+    bool any = false;
+    for (int j = 0; j < n; ++j) any |= slot[j] >= 0;
+    if (!any) {
+      fluid(f, n, k0);
+      return;
+    }
+    alignas(64) Block f0;
+    LBM_UNROLL for (int i = 0; i < Q; ++i)
+      for (int j = 0; j < n; ++j) f0[i][j] = f[i][j];
+    fluid(f, n, k0);
+    for (int j = 0; j < n; ++j)
+      if (slot[j] >= 0) solid_cell(f, f0, j, pc->coverage()[slot[j]]);
+  }
+
+ private:
+  using Force = decltype(Fluid::force);
+
+  static double feq(int i, double rho, const double* u) {
+    const double cu = cx[i] * u[0] + cy[i] * u[1] + cz[i] * u[2];
+    const double usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    return w[i] * rho * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * usq);
+  }
+
+  void solid_cell(Block& f, const Block& f0, int j, const CellCoverage& cc) const {
+    double rho = 0, u[3] = {0, 0, 0};
+    for (int i = 0; i < Q; ++i) {
+      rho += f0[i][j];
+      u[0] += cx[i] * f0[i][j];
+      u[1] += cy[i] * f0[i][j];
+      u[2] += cz[i] * f0[i][j];
+    }
+    if constexpr (Force::enabled) {  // the fluid velocity with the Guo half-force shift, as the fluid operator's
+      u[0] += 0.5 * fluid.force.fx;
+      u[1] += 0.5 * fluid.force.fy;
+      u[2] += 0.5 * fluid.force.fz;
+    }
+    for (double& c : u) c /= rho;
+    double feq_u[Q], out[Q];
+    double Btot = 0;
+    for (int m = 0; m < cc.count; ++m) Btot += cc.B[m];
+    for (int i = 0; i < Q; ++i) {
+      feq_u[i] = feq(i, rho, u);
+      out[i] = f0[i][j] + (1.0 - Btot) * (f[i][j] - f0[i][j]);  // (1 - B) Omega^f, thesis eq 3-57
+    }
+    double* ft = pc->force_torque();
+    for (int m = 0; m < cc.count; ++m) {
+      const Particle& p = pc->particles()[cc.particle[m]];
+      const double r[3] = {cc.centre[0] - p.x[0], cc.centre[1] - p.x[1], cc.centre[2] - p.x[2]};
+      // Solid velocity at the cell centre: u_s = v + omega x (x - x_c).
+      const double us[3] = {p.v[0] + p.omega[1] * r[2] - p.omega[2] * r[1],
+                            p.v[1] + p.omega[2] * r[0] - p.omega[0] * r[2],
+                            p.v[2] + p.omega[0] * r[1] - p.omega[1] * r[0]};
+      const double B = cc.B[m];
+      double mom[3] = {0, 0, 0};
+      for (int i = 0; i < Q; ++i) {
+        double os;
+        if constexpr (Op == PsmSolidOperator::Noble)  // Noble & Torczynski 1998: bounce-back of the non-eq. part
+          os = f0[inv[i]][j] - f0[i][j] + feq(i, rho, us) - feq_u[inv[i]];
+        else  // superposition (Holdych 2003; Owen et al. 2011): equilibrium at u_s plus BGK-relaxed non-eq. part
+          os = feq(i, rho, us) - f0[i][j] + (1.0 - omega) * (f0[i][j] - feq_u[i]);
+        out[i] += B * os;
+        mom[0] += cx[i] * os;
+        mom[1] += cy[i] * os;
+        mom[2] += cz[i] * os;
+      }
+      double* fp = ft + 6 * cc.particle[m];
+      const double F[3] = {-B * mom[0], -B * mom[1], -B * mom[2]};  // thesis eq 3-60, sign: force on the particle
+      fp[0] += F[0];
+      fp[1] += F[1];
+      fp[2] += F[2];
+      fp[3] += r[1] * F[2] - r[2] * F[1];  // thesis eq 3-61
+      fp[4] += r[2] * F[0] - r[0] * F[2];
+      fp[5] += r[0] * F[1] - r[1] * F[0];
+    }
+    for (int i = 0; i < Q; ++i) f[i][j] = out[i];
+  }
+};
+
+}  // namespace lbm::kernel

@@ -1,0 +1,99 @@
+// Mapping of particles to the cells of one rank (see lbm/particles.h).
+#include <algorithm>
+#include <cmath>
+
+#include "lbm/error.h"
+#include "lbm/particles.h"
+
+namespace lbm {
+
+ParticleCoupling::ParticleCoupling(const PsmOptions& options) : options_(options) {
+  if (options_.subcells < 0 || options_.subcells > 64)
+    throw Error("PSM: subcells = " + std::to_string(options_.subcells) +
+                " must be 0 (closed-form estimate) or 1..64 samples per axis");
+}
+
+void ParticleCoupling::map(const LocalGrid& grid, double tau) {
+  const std::size_t padded = grid.padded_cells();
+  if (mapped_cells_ != padded) {
+    slot_.assign(padded, -1);
+    mapped_cells_ = padded;
+  } else {
+    // Only the cells covered last time need resetting.
+    for (const CellCoverage& c : cover_) {
+      const int x = static_cast<int>(c.centre[0] - 0.5) - grid.offset[0];
+      const int y = static_cast<int>(c.centre[1] - 0.5) - grid.offset[1];
+      const int z = static_cast<int>(c.centre[2] - 0.5) - grid.offset[2];
+      slot_[grid.index(x, y, z)] = -1;
+    }
+  }
+  cover_.clear();
+  ft_.assign(6 * particles_.size(), 0.0);
+
+  const Int3 lo = grid.offset;
+  for (std::size_t n = 0; n < particles_.size(); ++n) {
+    const Particle& p = particles_[n];
+    if (!(p.radius > 0)) continue;
+    Int3 a{}, b{};  // global cells [a, b] that may overlap, clipped to this rank's interior
+    for (int d = 0; d < 3; ++d) {
+      a[d] = std::max(lo[d], static_cast<int>(std::floor(p.x[d] - p.radius)));
+      b[d] = std::min(lo[d] + grid.size[d] - 1, static_cast<int>(std::floor(p.x[d] + p.radius)));
+    }
+    for (int gz = a[2]; gz <= b[2]; ++gz)
+      for (int gy = a[1]; gy <= b[1]; ++gy)
+        for (int gx = a[0]; gx <= b[0]; ++gx) {
+          const std::array<double, 3> c{gx + 0.5, gy + 0.5, gz + 0.5};
+          const double eps = cell_solid_fraction(c, p.x, p.radius, options_.subcells);
+          if (eps <= 0) continue;
+          std::int32_t& s = slot_[grid.index(gx - lo[0], gy - lo[1], gz - lo[2])];
+          if (s < 0) {
+            s = static_cast<std::int32_t>(cover_.size());
+            cover_.emplace_back();
+            cover_.back().centre = c;
+          }
+          CellCoverage& cc = cover_[s];
+          if (cc.count < kMaxParticlesPerCell) {
+            cc.particle[cc.count] = static_cast<int>(n);
+            cc.eps[cc.count] = eps;
+            ++cc.count;
+          } else {  // keep the largest fractions
+            const int m = static_cast<int>(std::min_element(cc.eps.begin(), cc.eps.end()) - cc.eps.begin());
+            if (eps > cc.eps[m]) {
+              cc.particle[m] = static_cast<int>(n);
+              cc.eps[m] = eps;
+            }
+          }
+        }
+  }
+
+  // Weights: the total fraction is capped at 1 and weighted once, B(eps_total); each particle gets the share of
+  // its own fraction, so overlapping particles split the cell's force by coverage.
+  const double t = tau - 0.5;
+  for (CellCoverage& cc : cover_) {
+    double sum = 0;
+    for (int m = 0; m < cc.count; ++m) sum += cc.eps[m];
+    const double eps = std::min(1.0, sum);
+    if (sum > 1.0)
+      for (int m = 0; m < cc.count; ++m) cc.eps[m] /= sum;
+    const double B = options_.weighting == PsmWeighting::Fraction
+                         ? eps                                   // B1 = eps
+                         : eps * t / ((1.0 - eps) + t);          // B2 = eps (tau - 1/2) / ((1 - eps) + (tau - 1/2))
+    for (int m = 0; m < cc.count; ++m) cc.B[m] = B * cc.eps[m] / eps;  // the eps[m] now sum to eps
+  }
+}
+
+std::vector<double> ParticleCoupling::solid_fraction(const LocalGrid& grid) const {
+  std::vector<double> eps(grid.interior_cells(), 0.0);
+  for (const CellCoverage& cc : cover_) {
+    const int x = static_cast<int>(cc.centre[0] - 0.5) - grid.offset[0];
+    const int y = static_cast<int>(cc.centre[1] - 0.5) - grid.offset[1];
+    const int z = static_cast<int>(cc.centre[2] - 0.5) - grid.offset[2];
+    if (x < 0 || y < 0 || z < 0 || x >= grid.size[0] || y >= grid.size[1] || z >= grid.size[2]) continue;
+    double s = 0;
+    for (int m = 0; m < cc.count; ++m) s += cc.eps[m];
+    eps[grid.interior_index(x, y, z)] = std::min(1.0, s);
+  }
+  return eps;
+}
+
+}  // namespace lbm

@@ -1,0 +1,92 @@
+// Partially saturated cells in the library (lbm/particles.h), without LIGGGHTS. The physics against analytic
+// references is tested end-to-end through fix lbm_couple (liggghts_coupling/tests/run_physics.py); here:
+//  - the solid fractions of a sphere sum to its volume (sampling error of 8^3 points per cut cell: < 0.3 %);
+//  - every variant (solid operator x weighting) conserves fluid mass, and the momentum it puts into the fluid is
+//    exactly minus the force it reports (round-off: 1e-12 relative over 100 steps);
+//  - a sphere moving along x centred in a cell feels no force across the motion (mirror symmetry, 1e-12);
+//  - detaching the particles runs the plain sweep again (same name as before).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lbm/particles.h"
+#include "scene.h"
+
+namespace lbm {
+namespace {
+
+TEST(Psm, SolidFractionsSumToSphereVolume) {
+  FluidConfig cfg = test::periodic_config(CollisionModel::TRT, 0.8);
+  auto s = test::make_solver(cfg, {20, 20, 20});
+  ParticleCoupling pc({PsmWeighting::Viscous, PsmSolidOperator::Noble, 8});
+  pc.particles().push_back({{10.3, 9.7, 10.1}, {}, {}, 5.0, 1});
+  pc.map(s->grid(), cfg.tau);
+  double v = 0;
+  for (double e : pc.solid_fraction(s->grid())) v += e;
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  const double exact = 4.0 / 3.0 * M_PI * 125.0;
+  EXPECT_NEAR(v / exact, 1.0, 3e-3) << "volume fraction sum " << v << " vs sphere volume " << exact;
+}
+
+TEST(Psm, OverlappingParticlesNeverExceedOne) {
+  FluidConfig cfg = test::periodic_config(CollisionModel::TRT, 0.8);
+  auto s = test::make_solver(cfg, {16, 16, 16});
+  ParticleCoupling pc;
+  pc.particles().push_back({{7.0, 8.0, 8.0}, {}, {}, 3.0, 1});
+  pc.particles().push_back({{9.0, 8.0, 8.0}, {}, {}, 3.0, 2});  // overlapping the first
+  pc.map(s->grid(), cfg.tau);
+  for (double e : pc.solid_fraction(s->grid())) EXPECT_LE(e, 1.0 + 1e-15);
+}
+
+struct Variant {
+  PsmSolidOperator op;
+  PsmWeighting weighting;
+  CollisionModel model;
+};
+
+class PsmConservation : public ::testing::TestWithParam<Variant> {};
+
+TEST_P(PsmConservation, MomentumIntoFluidIsMinusForce) {
+  const Variant v = GetParam();
+  FluidConfig cfg = test::periodic_config(v.model, 0.7);
+  cfg.diagnostics_every = 0;
+  auto s = test::make_solver(cfg, {24, 20, 20});
+  ParticleCoupling pc({v.weighting, v.op, 4});
+  s->set_particles(&pc);
+  pc.particles().push_back({{12.5, 10.5, 10.5}, {0.02, 0, 0}, {0, 0, 0.001}, 4.0, 7});
+  const Diagnostics d0 = s->diagnostics();
+  std::array<double, 3> impulse{};
+  for (int step = 0; step < 100; ++step) {
+    s->step();
+    std::array<double, 3> f = pc.force(0);
+    MPI_Allreduce(MPI_IN_PLACE, f.data(), 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    for (int a = 0; a < 3; ++a) impulse[a] += f[a];
+  }
+  const Diagnostics d = s->diagnostics();
+  EXPECT_LT(impulse[0], 0) << "a particle moving along +x through fluid at rest is slowed";
+  EXPECT_NEAR(d.mass / d0.mass, 1.0, 1e-12) << "mass";
+  for (int a = 0; a < 3; ++a)
+    EXPECT_NEAR(d.momentum[a] + impulse[a], 0.0, 1e-12 * std::abs(impulse[0])) << "momentum balance, axis " << a;
+  // Mirror symmetry in y about the sphere's centre plane is broken only by the rotation about z, in z by nothing.
+  EXPECT_NEAR(impulse[2], 0.0, 1e-12 * std::abs(impulse[0])) << "force across the motion";
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, PsmConservation,
+                         ::testing::Values(Variant{PsmSolidOperator::Noble, PsmWeighting::Viscous, CollisionModel::TRT},
+                                           Variant{PsmSolidOperator::Noble, PsmWeighting::Fraction, CollisionModel::BGK},
+                                           Variant{PsmSolidOperator::Superposition, PsmWeighting::Viscous, CollisionModel::MRT},
+                                           Variant{PsmSolidOperator::Superposition, PsmWeighting::Fraction, CollisionModel::TRT}));
+
+TEST(Psm, DetachRestoresPlainSweep) {
+  FluidConfig cfg = test::periodic_config(CollisionModel::TRT, 0.7);
+  auto s = test::make_solver(cfg, {8, 8, 8});
+  const std::string plain = s->sweep_name();
+  ParticleCoupling pc;
+  s->set_particles(&pc);
+  EXPECT_NE(s->sweep_name(), plain);
+  s->set_particles(nullptr);
+  EXPECT_EQ(s->sweep_name(), plain);
+}
+
+}  // namespace
+}  // namespace lbm
