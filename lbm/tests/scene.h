@@ -3,6 +3,7 @@
 // global reductions of per-cell quantities.
 #include <mpi.h>
 
+#include <algorithm>
 #include <array>
 #include <functional>
 #include <memory>
@@ -33,10 +34,12 @@ inline FluidConfig periodic_config(CollisionModel model, double tau) {
   return cfg;
 }
 
-// Sum over all fluid cells of all ranks of fn(global x, y, z, rho, u).
-inline double global_sum(const Solver& s, const std::function<double(int, int, int, double, const std::array<double, 3>&)>& fn) {
+using CellFunction = std::function<double(int, int, int, double, const std::array<double, 3>&)>;
+
+// Calls fn(global x, y, z, rho, u) for every fluid cell of this rank.
+template <class Fn>
+void for_each_fluid_cell(const Solver& s, Fn&& fn) {
   const auto& g = s.grid();
-  double sum = 0;
   for (int z = 0; z < g.size[2]; ++z)
     for (int y = 0; y < g.size[1]; ++y)
       for (int x = 0; x < g.size[0]; ++x) {
@@ -44,25 +47,24 @@ inline double global_sum(const Solver& s, const std::function<double(int, int, i
         double rho;
         std::array<double, 3> u;
         s.moments(x, y, z, rho, u);
-        sum += fn(x + g.offset[0], y + g.offset[1], z + g.offset[2], rho, u);
+        fn(x + g.offset[0], y + g.offset[1], z + g.offset[2], rho, u);
       }
-  MPI_Allreduce(MPI_IN_PLACE, &sum, 1, MPI_DOUBLE, MPI_SUM, g.comm);
+}
+
+// Sum over all fluid cells of all ranks of fn(global x, y, z, rho, u).
+inline double global_sum(const Solver& s, const CellFunction& fn) {
+  double sum = 0;
+  for_each_fluid_cell(s, [&](int x, int y, int z, double rho, const std::array<double, 3>& u) { sum += fn(x, y, z, rho, u); });
+  MPI_Allreduce(MPI_IN_PLACE, &sum, 1, MPI_DOUBLE, MPI_SUM, s.grid().comm);
   return sum;
 }
 
-inline double global_max(const Solver& s, const std::function<double(int, int, int, double, const std::array<double, 3>&)>& fn) {
-  const auto& g = s.grid();
+inline double global_max(const Solver& s, const CellFunction& fn) {
   double m = -1e300;
-  for (int z = 0; z < g.size[2]; ++z)
-    for (int y = 0; y < g.size[1]; ++y)
-      for (int x = 0; x < g.size[0]; ++x) {
-        if (s.is_solid(x, y, z)) continue;
-        double rho;
-        std::array<double, 3> u;
-        s.moments(x, y, z, rho, u);
-        m = std::max(m, fn(x + g.offset[0], y + g.offset[1], z + g.offset[2], rho, u));
-      }
-  MPI_Allreduce(MPI_IN_PLACE, &m, 1, MPI_DOUBLE, MPI_MAX, g.comm);
+  for_each_fluid_cell(s, [&](int x, int y, int z, double rho, const std::array<double, 3>& u) {
+    m = std::max(m, fn(x, y, z, rho, u));
+  });
+  MPI_Allreduce(MPI_IN_PLACE, &m, 1, MPI_DOUBLE, MPI_MAX, s.grid().comm);
   return m;
 }
 

@@ -28,15 +28,7 @@ void expect_uniform_flux(FaceType outlet) {
   auto s = test::make_solver(cfg, n);
   s->run(16000);
   std::vector<double> flux(n[2], 0.0);
-  const auto& g = s->grid();
-  for (int z = 0; z < g.size[2]; ++z)
-    for (int y = 0; y < g.size[1]; ++y)
-      for (int x = 0; x < g.size[0]; ++x) {
-        double rho;
-        std::array<double, 3> u;
-        s->moments(x, y, z, rho, u);
-        flux[z + g.offset[2]] += rho * u[2];
-      }
+  test::for_each_fluid_cell(*s, [&](int, int, int z, double rho, const std::array<double, 3>& u) { flux[z] += rho * u[2]; });
   MPI_Allreduce(MPI_IN_PLACE, flux.data(), n[2], MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   const double expected = u_in * n[0] * n[1];
   for (int z = 0; z < n[2]; ++z) EXPECT_NEAR(flux[z] / expected, 1.0, 1e-6) << "section z = " << z;

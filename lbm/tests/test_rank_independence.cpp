@@ -38,19 +38,12 @@ std::vector<double> run_and_gather(MPI_Comm comm, Int3 procs, CollisionModel mod
   auto s = test::make_solver(scene(model), kGlobal, comm, procs);
   s->set_solid([](int x, int y, int z) { return x >= 3 && x < 6 && y >= 2 && y < 5 && z >= 6 && z < 9; });
   s->run(steps);
-  const auto& g = s->grid();
   std::vector<double> field(4 * std::size_t(kGlobal[0]) * kGlobal[1] * kGlobal[2], 0.0);
-  for (int z = 0; z < g.size[2]; ++z)
-    for (int y = 0; y < g.size[1]; ++y)
-      for (int x = 0; x < g.size[0]; ++x) {
-        double rho;
-        std::array<double, 3> u;
-        s->moments(x, y, z, rho, u);
-        const std::size_t k =
-            ((std::size_t(z + g.offset[2]) * kGlobal[1]) + (y + g.offset[1])) * kGlobal[0] + (x + g.offset[0]);
-        field[4 * k] = s->is_solid(x, y, z) ? 0.0 : rho;
-        for (int a = 0; a < 3; ++a) field[4 * k + 1 + a] = s->is_solid(x, y, z) ? 0.0 : u[a];
-      }
+  test::for_each_fluid_cell(*s, [&](int x, int y, int z, double rho, const std::array<double, 3>& u) {
+    const std::size_t k = (std::size_t(z) * kGlobal[1] + y) * kGlobal[0] + x;
+    field[4 * k] = rho;
+    for (int a = 0; a < 3; ++a) field[4 * k + 1 + a] = u[a];
+  });
   int rank;
   MPI_Comm_rank(comm, &rank);
   MPI_Reduce(rank == 0 ? MPI_IN_PLACE : field.data(), field.data(), static_cast<int>(field.size()), MPI_DOUBLE,
