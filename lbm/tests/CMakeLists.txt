@@ -48,3 +48,7 @@ lbm_add_test(test_psm test_psm.cpp 1)
 lbm_add_test(test_psm test_psm.cpp 2)
 lbm_add_test(test_scene_file test_scene_file.cpp 1)
 target_sources(test_scene_file PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../apps/scene_file.cpp)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME test_lbm_run_app
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/apps/test_lbm_run.py $<TARGET_FILE:lbm-run> ${LBM_MPIRUN})
+set_tests_properties(test_lbm_run_app PROPERTIES PROCESSORS 2)
