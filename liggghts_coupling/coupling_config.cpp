@@ -13,7 +13,7 @@ namespace {
 
 const char* const kKeywords =
     "dx nu rho tau dt every substeps collision les method mode torque buoyancy bc body_force init output "
-    "u_max diagnostics";
+    "u_max diagnostics solid_operator weighting subcells";
 const char* const kBcWhere = "a face (xlo xhi ylo yhi zlo zhi) or an axis (x y z)";
 const char* const kBcTypes = "wall, moving_wall, velocity, pressure, outflow or periodic";
 const char* const kAxisNames = "xyz";
@@ -104,6 +104,8 @@ const char* const kCollisionNames[] = {"bgk", "trt", "mrt"};
 const char* const kMethodNames[] = {"psm", "mem"};
 const char* const kModeNames[] = {"two-way", "one-way", "none"};
 const char* const kBcTypeNames[] = {"wall", "moving_wall", "velocity", "pressure", "outflow", "periodic"};
+const char* const kSolidOperatorNames[] = {"noble", "superposition"};
+const char* const kWeightingNames[] = {"B1", "B2"};
 const char* const kFaceNames[] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
 const char* const kWhereNames[] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi", "x", "y", "z"};
 
@@ -186,6 +188,13 @@ void parse_keyword(const std::string& kw, ArgReader& in, CouplingConfig& c) {
   } else if (kw == "diagnostics") {
     c.diagnostics_every = static_cast<int>(
         in.integer(kw, "an integer >= 0 (LBM steps between diagnostics, 0 = never)", 0, kIntMax));
+  } else if (kw == "solid_operator") {
+    c.solid_operator = static_cast<SolidOperator>(in.choice(kw, "noble or superposition", kSolidOperatorNames));
+  } else if (kw == "weighting") {
+    c.weighting = static_cast<Weighting>(in.choice(kw, "B1 or B2", kWeightingNames));
+  } else if (kw == "subcells") {
+    c.subcells = static_cast<int>(
+        in.integer(kw, "an integer from 0 to 64 (samples per axis, 0 = closed-form estimate)", 0, 64));
   } else {
     throw CouplingError("unknown keyword '" + kw + "'; valid keywords: " + kKeywords);
   }
@@ -217,6 +226,8 @@ const char* to_string(Collision c) { return kCollisionNames[static_cast<int>(c)]
 const char* to_string(Method m) { return kMethodNames[static_cast<int>(m)]; }
 const char* to_string(Mode m) { return kModeNames[static_cast<int>(m)]; }
 const char* to_string(BcType t) { return kBcTypeNames[static_cast<int>(t)]; }
+const char* to_string(SolidOperator o) { return kSolidOperatorNames[static_cast<int>(o)]; }
+const char* to_string(Weighting w) { return kWeightingNames[static_cast<int>(w)]; }
 const char* face_name(int face) { return kFaceNames[face]; }
 
 }  // namespace lbm_coupling

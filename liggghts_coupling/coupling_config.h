@@ -12,6 +12,8 @@ namespace lbm_coupling {
 enum class Collision { bgk, trt, mrt };
 enum class Method { psm, mem };
 enum class Mode { two_way, one_way, none };
+enum class SolidOperator { noble, superposition };  // PSM solid collision operator (lbm/particles.h)
+enum class Weighting { B1, B2 };                     // PSM weighting: B1 = eps, B2 = eps(tau-1/2)/((1-eps)+(tau-1/2))
 enum class BcType { wall, moving_wall, velocity, pressure, outflow, periodic };
 
 // face = 2*axis + (hi ? 1 : 0), the order of lbm::Face.
@@ -44,6 +46,9 @@ struct CouplingConfig {
   std::string output_prefix;
   std::optional<double> u_max;  // largest expected fluid speed [m/s], for the Mach check
   int diagnostics_every = 100;  // LBM steps between mass/Mach/NaN checks; 0: never
+  SolidOperator solid_operator = SolidOperator::noble;
+  Weighting weighting = Weighting::B2;
+  int subcells = 8;             // sub-cell samples per axis for the solid fraction; 0: closed-form estimate
 };
 
 // arg[0..narg-1] are the arguments after the style name. Throws CouplingError with the user-facing message.
@@ -53,6 +58,8 @@ const char* to_string(Collision c);
 const char* to_string(Method m);
 const char* to_string(Mode m);
 const char* to_string(BcType t);
+const char* to_string(SolidOperator o);
+const char* to_string(Weighting w);
 const char* face_name(int face);
 
 }  // namespace lbm_coupling

@@ -4,18 +4,31 @@
    What runs when (LIGGGHTS' order, DESIGN.md): the constructor parses the
    keywords; init() checks LIGGGHTS' state each run (newton, boundaries,
    box, time step); Comm::setup asks extend_cut_ghost() for the ghost
-   layer; setup() reads the processor grid and cuts (not valid before) and
-   prints the summary once; post_force() adds the held hydrodynamic force
-   and torque to the owned atoms of the group every DEM step.
+   layer; setup() reads the processor grid and cuts (not valid before),
+   prints the summary and builds the fluid once (lbm::Solver on LIGGGHTS'
+   decomposition), runs the `init` fluid-only steps, then couples as
+   post_force() does. post_force(): on an LBM step (every `every` DEM steps,
+   or `substeps` LBM steps per DEM step) it maps the group's owned and ghost
+   spheres to the lattice, steps the fluid, deposits the hydrodynamic force
+   and torque on owned and ghost atoms and sums the ghost deposits to their
+   owners (reverse_comm_fix, newton off); every DEM step it adds the held
+   force (and torque, buoyancy) to the owned atoms of the group.
 ------------------------------------------------------------------------- */
 
 #include "fix_lbm_couple.h"
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "lbm/hdf5_output.h"
+#include "lbm/particles.h"
+#include "lbm/solver.h"
+#include "lbm/units.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -51,7 +64,7 @@ const char *const kNewtonMessage =
 
 }  // namespace
 
-// Placeholder until the fluid exists: the configuration and what was derived from LIGGGHTS' state.
+// The configuration, what was derived from LIGGGHTS' state, and the fluid.
 struct FixLbmCouple::Impl {
   lc::CouplingConfig config;
   lc::TimeStepping time;              // init()
@@ -62,6 +75,17 @@ struct FixLbmCouple::Impl {
   long long lbm_steps = 0;
   double max_mach = 0;
   double mass_drift = 0;
+
+  std::unique_ptr<lbm::Units> units;              // setup(), once
+  std::unique_ptr<lbm::Solver> solver;            // setup(), once
+  std::unique_ptr<lbm::ParticleCoupling> psm;     // attached to solver
+  std::unique_ptr<lbm::FieldWriter> writer;       // with `output`
+  std::vector<int> atom_of;                       // particle n of psm -> local atom index (owned or ghost)
+  std::vector<double> sum_ft;                     // force/torque per particle summed over the substeps
+  double mass0 = 0;                               // fluid mass at the start
+  bigint last_coupled = -1;                       // DEM step of the last fluid update
+  bool init_done = false;
+  std::array<double, 3> gravity{};                // from fix gravity [m/s^2], for the buoyancy
 };
 
 /* ---------------------------------------------------------------------- */
@@ -125,6 +149,13 @@ int FixLbmCouple::setmask()
 void FixLbmCouple::init()
 {
   check_host_state();
+  impl_->gravity = {0.0, 0.0, 0.0};
+  for (int i = 0; i < modify->nfix; i++)
+    if (strcmp(modify->fix[i]->style, "gravity") == 0) {
+      double g[3];
+      static_cast<FixGravity *>(modify->fix[i])->get_gravity(g);
+      for (int d = 0; d < 3; d++) impl_->gravity[d] += g[d];
+    }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -186,6 +217,186 @@ void FixLbmCouple::setup(int /*vflag*/)
   }
   if (!impl_->summary_printed) print_summary();
   impl_->summary_printed = true;
+  if (impl_->config.mode == lc::Mode::none) return;
+  if (impl_->config.method == lc::Method::mem)
+    fail(FLERR, "method mem (momentum exchange) is not implemented yet: use method psm");
+  if (!impl_->solver) create_fluid();
+  if (!impl_->init_done) {
+    // Fluid-only steps: the particles are mapped as obstacles at their place and velocity, their forces dropped.
+    impl_->init_done = true;
+    gather_particles();
+    for (long long s = 0; s < impl_->config.init_steps; s++) lbm_step_guarded();
+    update_diagnostics(true);
+  }
+  post_force(0);
+}
+
+/* ---------------------------------------------------------------------- */
+
+// lbm::Units and lbm::FluidConfig from the keywords (SI) and the resolved faces and time step; the lattice
+// blocks are LIGGGHTS' subdomains (read_decomposition), so the ranks of lbm::Solver are those of `world`.
+void FixLbmCouple::create_fluid()
+{
+  const lc::CouplingConfig &c = impl_->config;
+  try {
+    lbm::UnitsInput in;
+    in.dx = c.dx;
+    in.nu = c.nu;
+    in.rho = c.rho;
+    in.tau = impl_->time.tau;
+    in.u_max = c.u_max ? *c.u_max : 0.0;
+    impl_->units.reset(new lbm::Units(in));
+  } catch (const lbm::Error &e) {
+    const std::string m = std::string("keywords dx/nu/rho/tau/dt/u_max: ") + e.what();
+    fail(FLERR, m.c_str());
+  }
+  const lbm::Units &u = *impl_->units;
+
+  lbm::FluidConfig fc;
+  static const lbm::CollisionModel kModel[] = {lbm::CollisionModel::BGK, lbm::CollisionModel::TRT,
+                                               lbm::CollisionModel::MRT};
+  fc.collision = kModel[static_cast<int>(c.collision)];
+  fc.tau = u.tau();
+  fc.smagorinsky = c.les ? *c.les : 0.0;
+  for (int d = 0; d < 3; d++) fc.body_force[d] = u.force_density_to_lattice(c.body_force[d]);
+  fc.diagnostics_every = c.diagnostics_every;
+  for (int f = 0; f < 6; f++) {
+    const lc::FaceBc &bc = impl_->faces[f];
+    lbm::FaceCondition &fl = fc.faces[f];
+    switch (bc.type) {
+      case lc::BcType::wall: fl.type = lbm::FaceType::Wall; break;
+      case lc::BcType::moving_wall: fl.type = lbm::FaceType::MovingWall; break;
+      case lc::BcType::velocity: fl.type = lbm::FaceType::Velocity; break;
+      case lc::BcType::pressure: fl.type = lbm::FaceType::Pressure; break;
+      case lc::BcType::outflow: fl.type = lbm::FaceType::Outflow; break;
+      case lc::BcType::periodic: fl.type = lbm::FaceType::Periodic; break;
+    }
+    for (int d = 0; d < 3; d++) fl.velocity[d] = u.velocity_to_lattice(bc.velocity[d]);
+    // p_lb - p0_lb = cs2 (rho_lb - 1), cs2 = 1/3.
+    fl.density = 1.0 + 3.0 * u.pressure_difference_to_lattice(bc.pressure);
+  }
+
+  const lc::LatticeDecomposition &L = impl_->lattice;
+  lbm::Decomposition dec;
+  dec.global = L.cells;
+  dec.procs = L.procs;
+  dec.cuts = L.cuts;
+  for (int d = 0; d < 3; d++) dec.periodic[d] = domain->periodicity[d] != 0;
+  dec.rank_of = L.rank_of;
+
+  lbm::PsmOptions po;
+  po.solid_operator = c.solid_operator == lc::SolidOperator::noble ? lbm::PsmSolidOperator::Noble
+                                                                   : lbm::PsmSolidOperator::Superposition;
+  po.weighting = c.weighting == lc::Weighting::B1 ? lbm::PsmWeighting::Fraction : lbm::PsmWeighting::Viscous;
+  po.subcells = c.subcells;
+  try {
+    impl_->solver.reset(new lbm::Solver(world, dec, fc));
+    impl_->psm.reset(new lbm::ParticleCoupling(po));
+    impl_->solver->set_particles(impl_->psm.get());
+    if (c.output_every > 0)
+      impl_->writer.reset(new lbm::FieldWriter(impl_->solver->grid(), c.output_prefix,
+                                               {domain->boxlo[0], domain->boxlo[1], domain->boxlo[2]}, c.dx));
+  } catch (const lbm::Error &e) {
+    const std::string m = std::string("setting up the fluid: ") + e.what();
+    fail(FLERR, m.c_str());
+  }
+  const lbm::LocalGrid &g = impl_->solver->grid();
+  for (int d = 0; d < 3; d++)
+    if (g.offset[d] != L.lo[d] || g.offset[d] + g.size[d] != L.hi[d])
+      error->one(FLERR, "fix lbm_couple: the fluid block of this rank is not its LIGGGHTS subdomain (internal error)");
+  impl_->mass0 = impl_->solver->diagnostics().mass;
+}
+
+/* ---------------------------------------------------------------------- */
+
+// The group's spheres that overlap this rank's cells, owned and ghost (ghost images beyond periodic faces
+// included: the library does no wrapping), in lattice units. mode one-way: obstacles without velocity.
+void FixLbmCouple::gather_particles()
+{
+  const lbm::Units &u = *impl_->units;
+  const lbm::LocalGrid &g = impl_->solver->grid();
+  std::vector<lbm::Particle> &ps = impl_->psm->particles();
+  ps.clear();
+  impl_->atom_of.clear();
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int nall = atom->nlocal + atom->nghost;
+  const bool moving = impl_->config.mode == lc::Mode::two_way;
+  const double dt = u.dt();
+  for (int i = 0; i < nall; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    lbm::Particle p;
+    p.radius = u.length_to_lattice(radius[i]);
+    bool overlaps = p.radius > 0;
+    for (int d = 0; d < 3; d++) {
+      p.x[d] = u.length_to_lattice(x[i][d] - domain->boxlo[d]);
+      overlaps = overlaps && p.x[d] + p.radius > g.offset[d] && p.x[d] - p.radius < g.offset[d] + g.size[d];
+      p.v[d] = moving ? u.velocity_to_lattice(v[i][d]) : 0.0;
+      p.omega[d] = moving ? omega[i][d] * dt : 0.0;
+    }
+    if (!overlaps) continue;
+    p.id = atom->tag ? atom->tag[i] : i;
+    ps.push_back(p);
+    impl_->atom_of.push_back(i);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+// One LBM step. An unstable fluid (collective lbm::InstabilityError, same on every rank) writes its last state
+// before the run stops, so nothing is lost.
+void FixLbmCouple::lbm_step_guarded()
+{
+  try {
+    impl_->solver->step();
+  } catch (const lbm::InstabilityError &e) {
+    std::string m = e.what();
+    if (impl_->writer) {
+      write_fluid();
+      m += "; the last fluid state is in " + impl_->writer->file_name(impl_->solver->time());
+    }
+    fail(FLERR, m.c_str());
+  } catch (const lbm::Error &e) {
+    fail(FLERR, e.what());
+  }
+  const long t = impl_->solver->time();
+  impl_->lbm_steps = t;
+  const int every = impl_->config.output_every;
+  if (impl_->writer && every > 0 && t % every == 0) write_fluid();
+  const int diag = impl_->config.diagnostics_every;
+  if (diag > 0 && t % diag == 0) update_diagnostics(false);
+}
+
+/* ---------------------------------------------------------------------- */
+
+// Velocity [m/s], pressure relative to the fluid at rest [Pa] and solid fraction, one HDF5 file per output.
+void FixLbmCouple::write_fluid()
+{
+  const lbm::Units &u = *impl_->units;
+  const lbm::Solver &s = *impl_->solver;
+  std::vector<double> rho, vel;
+  s.macroscopic(rho, vel);
+  for (double &c : vel) c = u.velocity_to_si(c);
+  for (double &r : rho) r = u.pressure_difference_to_si((r - 1.0) / 3.0);
+  const std::vector<double> eps = impl_->psm->solid_fraction(s.grid());
+  try {
+    impl_->writer->write(s.time(), u.time_to_si(static_cast<double>(s.time())),
+                         {{"pressure", rho.data()}, {"solid_fraction", eps.data()}}, {{"velocity", vel.data()}});
+  } catch (const lbm::Error &e) {
+    const std::string m = std::string("keyword 'output': ") + e.what();
+    fail(FLERR, m.c_str());
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+// Max Mach and mass drift for the global vector; from the solver's own check when it just made one.
+void FixLbmCouple::update_diagnostics(bool collective)
+{
+  const lbm::Diagnostics d = collective ? impl_->solver->diagnostics() : impl_->solver->last_diagnostics();
+  impl_->max_mach = d.max_mach;
+  impl_->mass_drift = impl_->mass0 > 0 ? d.mass / impl_->mass0 - 1.0 : 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -268,20 +479,69 @@ void FixLbmCouple::print_summary()
 
 /* ---------------------------------------------------------------------- */
 
-// The fluid update (every `every` DEM steps, or `substeps` LBM steps per DEM step) refreshes hydro_ here;
-// until then the held values are zero.
 void FixLbmCouple::post_force(int /*vflag*/)
+{
+  const bigint step = update->ntimestep;
+  if (impl_->solver && step != impl_->last_coupled && step % impl_->time.every == 0) {
+    impl_->last_coupled = step;
+    couple();
+  }
+  add_held_forces();
+}
+
+/* ---------------------------------------------------------------------- */
+
+// One fluid update: `substeps` LBM steps (1 with `every`), the force averaged over them, deposited on owned
+// and ghost atoms, ghost deposits summed to the owners.
+void FixLbmCouple::couple()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < kPerAtom; k++) hydro_[i][k] = 0.0;
+  gather_particles();
+  const size_t np = impl_->atom_of.size();
+  impl_->sum_ft.assign(6 * np, 0.0);
+  const int n = impl_->time.substeps;
+  for (int s = 0; s < n; s++) {
+    lbm_step_guarded();
+    const double *ft = impl_->psm->force_torque();
+    for (size_t k = 0; k < 6 * np; k++) impl_->sum_ft[k] += ft[k];
+  }
+  const lbm::Units &u = *impl_->units;
+  for (size_t p = 0; p < np; p++) {
+    double *h = hydro_[impl_->atom_of[p]];
+    for (int k = 0; k < 3; k++) {
+      h[k] += u.force_to_si(impl_->sum_ft[6 * p + k] / n);
+      h[3 + k] += u.torque_to_si(impl_->sum_ft[6 * p + 3 + k] / n);
+    }
+  }
+  comm->reverse_comm_fix(this);
+}
+
+/* ---------------------------------------------------------------------- */
+
+// Every DEM step: the held hydrodynamic force (and torque) plus the buoyancy -rho_f V g on the owned atoms of
+// the group. The fluid has no gravity (no hydrostatic pressure), so the buoyancy is added here.
+void FixLbmCouple::add_held_forces()
 {
   double **f = atom->f;
   double **torque = atom->torque;
   const int *mask = atom->mask;
+  const double *radius = atom->radius;
   const int nlocal = atom->nlocal;
   const bool with_torque = impl_->config.torque;
+  const bool buoyancy = impl_->config.buoyancy;
+  const double rho_f = impl_->config.rho;
+  const std::array<double, 3> &g = impl_->gravity;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     for (int k = 0; k < 3; k++) f[i][k] += hydro_[i][k];
     if (with_torque)
       for (int k = 0; k < 3; k++) torque[i][k] += hydro_[i][3 + k];
+    if (buoyancy) {
+      const double V = 4.0 / 3.0 * M_PI * radius[i] * radius[i] * radius[i];
+      for (int k = 0; k < 3; k++) f[i][k] -= rho_f * V * g[k];
+    }
   }
 }
 
@@ -291,7 +551,7 @@ void FixLbmCouple::post_force(int /*vflag*/)
 // on the owned atoms of the group.
 double FixLbmCouple::compute_vector(int n)
 {
-  if (n == 0) return static_cast<double>(impl_->lbm_steps);
+  if (n == 0) return static_cast<double>(impl_->solver ? impl_->solver->time() : 0);
   if (n == 1) return impl_->max_mach;
   if (n == 2) return impl_->mass_drift;
   const int k = n - 3;

@@ -39,10 +39,17 @@ class FixLbmCouple : public Fix {
   double memory_usage() override;
 
  private:
-  struct Impl;    // configuration now; the fluid (lbm/) objects once they exist
+  struct Impl;    // configuration, the fluid (lbm::Solver), the particle coupling and the output
   Impl *impl_;
   double **hydro_;  // per atom (owned and ghost): force xyz [N], torque xyz [N m], held between LBM steps
 
+  void create_fluid();
+  void couple();
+  void gather_particles();
+  void lbm_step_guarded();
+  void write_fluid();
+  void update_diagnostics(bool collective);
+  void add_held_forces();
   void check_comm_settings();
   void check_host_state();
   void read_decomposition();

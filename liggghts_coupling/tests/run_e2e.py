@@ -100,20 +100,28 @@ def check_summary(run, np, cells, procs=None):
     return s
 
 
-def check_outputs_zero(run):
-    """Thermo columns f_lb[1..6] and the dump's per-atom f_lb[1..6] exist and are zero (no fluid yet)."""
+def check_outputs(run):
+    """Thermo columns f_lb[1..6] and the dump's per-atom f_lb[1..6] exist and are consistent: 21 LBM steps in 200
+    DEM steps (every 10, plus the one at set-up), no mass drift, the beads falling through the fluid at rest are
+    held up (total hydrodynamic force along +z), and the per-atom forces sum to the global vector's total."""
     lines = run.out.splitlines()
     head = [i for i, l in enumerate(lines) if l.split()[:3] == ["Step", "Atoms", "KinEng"]]
     check(head and len(lines[head[0]].split()) == 9, "thermo header without the 6 f_lb columns")
     last = [l.split() for l in lines[head[0] + 1:] if re.match(r"^\s+\d+\s", l)][-1]
     check(last[0] == "200" and last[1] == "8", "thermo line at step 200 with 8 atoms expected, got %s" % last)
-    check(all(float(v) == 0.0 for v in last[3:]), "f_lb[1..6] should be 0 before the fluid exists: %s" % last)
+    values = [float(v) for v in last[3:]]
+    check(all(math.isfinite(v) for v in values), "f_lb not finite: %s" % last)
+    check(values[0] == 21, "f_lb[1] (LBM steps) should be 21 after 200 DEM steps with every 10: %s" % last)
+    check(abs(values[2]) < 1e-12, "f_lb[3] (mass drift) should be 0 to round-off: %s" % last)
+    check(values[5] > 0, "f_lb[6]: the fluid should hold the falling beads up (Fz > 0): %s" % last)
     dump = [l.rstrip() for l in run.read("dump.scene").splitlines()]
     header = "ITEM: ATOMS id x y z vx vy vz omegax omegay omegaz " + COLUMNS
     check(header in dump, "dump without the columns " + COLUMNS)
     atoms = dump[len(dump) - dump[::-1].index(header):]  # the last snapshot, step 200
     check(len(atoms) == 8 and all(len(a.split()) == 16 for a in atoms), "dump without 8 atoms x 16 columns")
-    check(all(float(v) == 0.0 for a in atoms for v in a.split()[10:]), "per-atom f_lb not zero")
+    fz = sum(float(a.split()[12]) for a in atoms)
+    # thermo prints 8 significant digits, the dump 6 per atom
+    check(abs(fz - values[5]) <= 1e-5 * abs(values[5]), "per-atom Fz sum %g != f_lb[6] %g" % (fz, values[5]))
 
 
 CASES = {}
@@ -129,7 +137,7 @@ def summary_case(np):
         r = Run(ctx, np, scene())
         r.expect_success()
         check_summary(r, np, [20, 20, 40])
-        check_outputs_zero(r)
+        check_outputs(r)
         check("WARNING: fix lbm_couple (id lb): the smallest particle diameter 0.002 m is 4 cells" in r.out,
               "missing the warning below 6 cells per diameter")
     return fn

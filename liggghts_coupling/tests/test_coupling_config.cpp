@@ -156,7 +156,7 @@ TEST(CouplingConfig, BcFaceGivenTwice) {
 TEST(CouplingConfig, UnknownKeyword) {
   EXPECT_EQ(error_with({"viscosity", "1e-6"}),
             "unknown keyword 'viscosity'; valid keywords: dx nu rho tau dt every substeps collision les method mode "
-            "torque buoyancy bc body_force init output u_max diagnostics");
+            "torque buoyancy bc body_force init output u_max diagnostics solid_operator weighting subcells");
 }
 TEST(CouplingConfig, KeywordGivenTwice) {
   EXPECT_EQ(error_with({"every", "2", "every", "3"}), "keyword 'every' is given twice");
@@ -251,3 +251,19 @@ TEST(CouplingConfig, DtAndSubsteps) {
 }
 
 TEST(CouplingConfig, ModeNone) { EXPECT_EQ(parse_with({"mode", "none"}).mode, lc::Mode::none); }
+
+TEST(CouplingConfig, PsmVariants) {
+  const lc::CouplingConfig d = parse_with({});
+  EXPECT_EQ(d.solid_operator, lc::SolidOperator::noble);
+  EXPECT_EQ(d.weighting, lc::Weighting::B2);
+  EXPECT_EQ(d.subcells, 8);
+  const lc::CouplingConfig c =
+      parse_with({"solid_operator", "superposition", "weighting", "B1", "subcells", "0"});
+  EXPECT_EQ(c.solid_operator, lc::SolidOperator::superposition);
+  EXPECT_EQ(c.weighting, lc::Weighting::B1);
+  EXPECT_EQ(c.subcells, 0);
+  EXPECT_EQ(error_with({"solid_operator", "ladd"}), "keyword 'solid_operator' expects noble or superposition, got 'ladd'");
+  EXPECT_EQ(error_with({"weighting", "B3"}), "keyword 'weighting' expects B1 or B2, got 'B3'");
+  EXPECT_EQ(error_with({"subcells", "65"}),
+            "keyword 'subcells' expects an integer from 0 to 64 (samples per axis, 0 = closed-form estimate), got '65'");
+}
