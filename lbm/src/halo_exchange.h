@@ -23,14 +23,15 @@ class HaloExchange {
  private:
   struct FaceLink {
     int neighbour = -1;  // rank across the face, -1 where the face is a domain boundary
-    std::vector<int> slots;
+    std::vector<std::size_t> boundary, ghost;  // padded indices of the layer inside / outside the face
     std::vector<double> send, recv;
   };
   void exchange(double* f, bool forward);
-  void pack(const double* f, int face, int layer, const std::vector<int>& slots, std::vector<double>& buf) const;
-  void unpack(double* f, int face, int layer, const std::vector<int>& slots, const std::vector<double>& buf) const;
-  template <class Fn>
-  void for_layer(int axis, int layer, Fn&& fn) const;
+  void pack(const double* f, const std::vector<std::size_t>& cells, const std::vector<int>& slots,
+            std::vector<double>& buf) const;
+  void unpack(double* f, const std::vector<std::size_t>& cells, const std::vector<int>& slots,
+              const std::vector<double>& buf) const;
+  std::vector<std::size_t> layer_cells(int axis, int layer) const;
 
   LocalGrid grid_;
   int my_rank_ = 0;
