@@ -44,6 +44,7 @@ BoundaryLinks::BoundaryLinks(const LocalGrid& grid, const std::array<FaceConditi
           if (k == CellKind::Fluid) continue;
           const std::size_t ky = grid.index(yx, yy, yz);
           if (k == CellKind::Solid) {
+            solid_links_.push_back(bounce_.size());
             bounce_.push_back({kx, ky, i, 0.0});
             continue;
           }
@@ -86,6 +87,7 @@ void BoundaryLinks::fill(double* f) {
     for (int a = 0; a < 3; ++a) p.u[a] = 1.5 * u0[a] - 0.5 * u1[a];
     f[p.i * s + p.y] = -f[inv[p.i] * s + p.x] + pressure_source(p.i, p.rho_out, p.u);
   }
+  accumulate_solid_force(f);
 }
 
 void BoundaryLinks::finish(double* f) {
@@ -93,6 +95,26 @@ void BoundaryLinks::finish(double* f) {
   for (const Bounce& b : bounce_) f[inv[b.i] * s + b.x] = f[b.i * s + b.y] + b.shift;
   for (const Pressure& p : pressure_)
     f[inv[p.i] * s + p.x] = -f[p.i * s + p.y] + pressure_source(p.i, p.rho_out, p.u);
+  accumulate_solid_force(f);
+}
+
+// Where the two populations of a link (x, y = x + c_i, i) sit (sweep_aa.h):
+//   after the even sweep, slot inv(i) of x holds f*_i(x) (post-collision, leaving towards y); fill copies it into
+//   slot i of y, from which the odd sweep reads f_inv(i)(x): f_out = slot inv(i) of x, f_back = slot i of y.
+//   after the odd sweep, slot i of y holds f*_i(x), pushed there by x; finish copies it into slot inv(i) of x,
+//   from which the next even sweep reads f_inv(i)(x): f_out = slot i of y, f_back = slot inv(i) of x.
+// Either way the sum is over the same two slots, so one loop serves both; Solid links have no wall-velocity shift.
+void BoundaryLinks::accumulate_solid_force(const double* f) {
+  const std::size_t s = stride_;
+  double fx = 0, fy = 0, fz = 0;
+  for (const std::size_t l : solid_links_) {
+    const Bounce& b = bounce_[l];
+    const double sum = f[inv[b.i] * s + b.x] + f[b.i * s + b.y];  // f_out + f_back
+    fx += cx[b.i] * sum;
+    fy += cy[b.i] * sum;
+    fz += cz[b.i] * sum;
+  }
+  solid_force_ = {fx, fy, fz};
 }
 
 }  // namespace lbm

@@ -27,6 +27,9 @@ class BoundaryLinks {
   void fill(double* f);
   void finish(double* f);
   std::size_t size() const { return bounce_.size() + pressure_.size(); }
+  // Momentum exchanged with the Solid voxels (not the domain faces) in the last fill or finish, i.e. in the last
+  // step: the force of the fluid of this rank's links on the solids, lattice units.
+  const std::array<double, 3>& solid_force() const { return solid_force_; }
 
  private:
   struct Bounce {  // halfway bounce-back, with the wall-velocity term -6 w_i rho0 c_i.u_w (Ladd 1994)
@@ -43,8 +46,15 @@ class BoundaryLinks {
     double rho_out;
     std::array<double, 3> u;  // wall velocity estimated when filling, reused when finishing
   };
+  // Momentum exchange (Ladd 1994, J. Fluid Mech. 271; Mei, Yu, Shyy & Luo 2002, Phys. Rev. E 65, 041203):
+  // per link and streaming step the fluid loses c_i (f_out + f_back) to the solid, f_out the post-collision
+  // f*_i(x) that leaves x towards y, f_back the f_inv(i)(x) that returns. Each fill and each finish completes the streaming of one step, so
+  // each accumulates the force of one step, from the same two slots it just linked (see boundary_links.cpp).
+  void accumulate_solid_force(const double* f);
   std::size_t stride_;
   std::vector<Bounce> bounce_;
+  std::vector<std::size_t> solid_links_;  // indices into bounce_ of the links whose y is a Solid voxel
+  std::array<double, 3> solid_force_{};
   std::vector<Pressure> pressure_;
 };
 

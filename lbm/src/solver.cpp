@@ -299,4 +299,12 @@ void Solver::set_particles(ParticleCoupling* pc) {
   impl_->sweeps = pc ? kernel::make_sweeps_psm(cfg_, pc) : kernel::make_sweeps(cfg_);
 }
 
+// ---- Force on the solid voxels (momentum exchange, boundary_links.h) ----
+
+std::array<double, 3> Solver::solid_force() const {
+  std::array<double, 3> f = time_ > 0 ? impl_->links->solid_force() : std::array<double, 3>{0, 0, 0};
+  MPI_Allreduce(MPI_IN_PLACE, f.data(), 3, MPI_DOUBLE, MPI_SUM, comm_);
+  return f;
+}
+
 }  // namespace lbm

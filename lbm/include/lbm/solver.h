@@ -90,6 +90,12 @@ class Solver {
   // hydrodynamic forces in pc. Without particles the plain sweeps run, unchanged. pc must outlive the attachment.
   void set_particles(ParticleCoupling* pc);
 
+  // ---- Force on the solid voxels (momentum exchange) ----
+  // Collective over the communicator: the force of the fluid on all Solid voxels (set_solid; not the domain
+  // faces) during the last step, summed over ranks, lattice units (momentum per step). Zero before the first step.
+  // In a steady flow driven by a body force F with no other walls it equals F times the fluid cells exactly.
+  std::array<double, 3> solid_force() const;
+
  private:
   struct Impl;
   void rebuild_links();
