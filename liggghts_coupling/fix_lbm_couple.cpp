@@ -54,7 +54,7 @@ namespace lc = lbm_coupling;
 namespace {
 
 const int kPerAtom = 6;     // force xyz, torque xyz
-const int kVectorSize = 9;  // steps, max Mach, mass drift, total force xyz, total torque xyz
+const int kVectorSize = 12;  // steps, max Mach, mass drift, total force xyz, total torque xyz, fluid momentum xyz
 // Cells a particle may reach beyond a rank's subdomain: half a cell of rounding at the cuts plus one halo layer.
 const double kGhostCells = 1.5;
 
@@ -75,6 +75,7 @@ struct FixLbmCouple::Impl {
   long long lbm_steps = 0;
   double max_mach = 0;
   double mass_drift = 0;
+  std::array<double, 3> momentum{};  // total fluid momentum [kg m/s] at the last diagnostics
 
   std::unique_ptr<lbm::Units> units;              // setup(), once
   std::unique_ptr<lbm::Solver> solver;            // setup(), once
@@ -106,7 +107,7 @@ FixLbmCouple::FixLbmCouple(LAMMPS *lmp, int narg, char **arg) :
   size_vector = kVectorSize;
   global_freq = 1;
   extvector = -1;
-  extlist = new int[kVectorSize]{0, 0, 0, 1, 1, 1, 1, 1, 1};
+  extlist = new int[kVectorSize]{0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1};
   peratom_flag = 1;
   size_peratom_cols = kPerAtom;
   peratom_freq = 1;
@@ -397,6 +398,8 @@ void FixLbmCouple::update_diagnostics(bool collective)
   const lbm::Diagnostics d = collective ? impl_->solver->diagnostics() : impl_->solver->last_diagnostics();
   impl_->max_mach = d.max_mach;
   impl_->mass_drift = impl_->mass0 > 0 ? d.mass / impl_->mass0 - 1.0 : 0.0;
+  const lbm::Units &u = *impl_->units;
+  for (int k = 0; k < 3; k++) impl_->momentum[k] = u.mass_to_si(u.velocity_to_si(d.momentum[k]));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -548,12 +551,13 @@ void FixLbmCouple::add_held_forces()
 /* ---------------------------------------------------------------------- */
 
 // [0] LBM steps done, [1] max Mach, [2] relative mass drift, [3-5] total force [N], [6-8] total torque [N m]
-// on the owned atoms of the group.
+// on the owned atoms of the group, [9-11] total fluid momentum [kg m/s] at the last diagnostics.
 double FixLbmCouple::compute_vector(int n)
 {
   if (n == 0) return static_cast<double>(impl_->solver ? impl_->solver->time() : 0);
   if (n == 1) return impl_->max_mach;
   if (n == 2) return impl_->mass_drift;
+  if (n >= 9) return impl_->momentum[n - 9];
   const int k = n - 3;
   double local = 0.0;
   for (int i = 0; i < atom->nlocal; i++)

@@ -49,3 +49,19 @@ coupling_e2e_test(clear_reregisters 1)
 if(LIGGGHTS_EXECUTABLE)
   coupling_e2e_test(mode_none_matches_liggghts 2)
 endif()
+
+# Physics of the coupling (run_physics.py on physics.in): drag symmetry and sub-cell independence, rotating-sphere
+# torque, momentum conservation, np 1/2/4 trajectories, hard cases. About 3 minutes on 2 cores in all.
+function(coupling_physics_test case ranks)
+  add_test(NAME coupling_physics_${case}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_physics.py ${case}
+                   $<TARGET_FILE:liggghts-lbm> ${CMAKE_CURRENT_BINARY_DIR}/physics -- ${LBM_MPIRUN})
+  set_tests_properties(coupling_physics_${case} PROPERTIES PROCESSORS ${ranks} LABELS "e2e;physics" ${ARGN})
+endfunction()
+
+coupling_physics_test(drag_symmetry_np2 2)
+coupling_physics_test(drag_subcell_position_np2 2)
+coupling_physics_test(rotating_torque_np2 2)
+coupling_physics_test(momentum_periodic_np2 2)
+coupling_physics_test(rank_independence 4)
+coupling_physics_test(hard_cases_np2 2)

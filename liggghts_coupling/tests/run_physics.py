@@ -1,0 +1,274 @@
+#!/usr/bin/env python3
+"""Physics tests of fix lbm_couple: the real liggghts-lbm on small scenes made from physics.in.
+
+    run_physics.py CASE LIGGGHTS_LBM WORKDIR -- MPIRUN [MPIRUN ARGS...]
+
+Lattice: dx = 1e-4 m, rho = 1000 kg/m^3, tau = 0.8. Without contacts: nu = 1e-6 m^2/s, dt_LB = timestep = 1e-3 s
+(1 lattice velocity = 0.1 m/s, 1 lattice force = rho dx^4/dt^2 = 1e-7 N). With contacts and gravity (WALLED):
+nu = 1e-4 m^2/s, dt_LB = 1e-5 s = 4 DEM steps of 2.5e-6 s (a fifth of the Hertz contacts' Rayleigh time).
+Each case prints reference, measured value and error.
+"""
+import math
+import os
+import re
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from run_e2e import Failure, Run, check  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+MU = 1e-3  # dynamic viscosity rho nu [Pa s]
+BOX = "region          box block 0 @LX@ 0 @LY@ 0 @LZ@ units box\ncreate_box      1 box"
+DEFAULTS = dict(BOX=BOX, BOUNDARY="p p p", PROCESSORS="* * *", LX="3e-3", LY="3e-3", LZ="3e-3", DT="1e-3", NU="1e-6", DTLB="1e-3", EVERY="1", ATOMS="",
+                EXTRA="", FIX="", INTEGRATE="", THERMO="100", STEPS="1000")
+COLS = ["step", "atoms", "lbm_steps", "drift", "fx", "fy", "fz", "tx", "ty", "tz", "Px", "Py", "Pz", "px", "py",
+        "pz"]
+
+
+def scene(**fields):
+    text = open(os.path.join(HERE, "physics.in")).read()
+    for key, value in {**DEFAULTS, **fields}.items():
+        text = text.replace("@%s@" % key, value)
+    for key, value in {**DEFAULTS, **fields}.items():  # fields inside BOX
+        text = text.replace("@%s@" % key, value)
+    return text
+
+
+def atom(i, x, y, z, d, density=2500, v=None, omega=None):
+    """A sphere of diameter d [m] at (x, y, z) [m], optionally with velocity / angular velocity."""
+    s = "create_atoms    1 single %.12g %.12g %.12g units box\n" % (x, y, z)
+    s += "set             atom %d diameter %.12g density %.12g\n" % (i, d, density)
+    if v:
+        s += "set             atom %d vx %.12g vy %.12g vz %.12g\n" % (i, v[0], v[1], v[2])
+    if omega:
+        s += "set             atom %d omega %.12g %.12g %.12g\n" % (i, omega[0], omega[1], omega[2])
+    return s
+
+
+def thermo(run):
+    """The thermo rows (dicts by COLS) of the last run."""
+    rows, on = [], False
+    for line in run.out.splitlines():
+        f = line.split()
+        if f[:2] == ["Step", "Atoms"]:
+            on = True
+            continue
+        if on and len(f) == len(COLS) and re.match(r"^\d+$", f[0]):
+            rows.append(dict(zip(COLS, map(float, f))))
+        elif on and f[:2] == ["Loop", "time"]:
+            on = False
+    check(rows, "no thermo rows" + run.tail())
+    for r in rows:
+        check(all(math.isfinite(v) for v in r.values()), "non-finite thermo row %s" % r)
+    return rows
+
+
+def dump_positions(run):
+    """{step: {id: (x, y, z, vx, vy, vz)}} from dump.physics."""
+    out, lines, i = {}, run.read("dump.physics").splitlines(), 0
+    while i < len(lines):
+        if lines[i].startswith("ITEM: TIMESTEP"):
+            step = int(lines[i + 1])
+            n = int(lines[i + 3])
+            atoms = {}
+            for l in lines[i + 9:i + 9 + n]:
+                f = l.split()
+                atoms[int(f[0])] = tuple(map(float, f[1:7]))
+            out[step] = atoms
+            i += 9 + n
+        else:
+            i += 1
+    return out
+
+
+def report(name, reference, measured, tol):
+    err = abs(measured - reference) / abs(reference)
+    print("%-40s reference %.6g measured %.6g error %.3g %% (tolerance %.3g %%)" % (name, reference, measured,
+                                                                                    100 * err, 100 * tol))
+    check(err <= tol, "%s: error %.3g %% above %.3g %%" % (name, 100 * err, 100 * tol))
+
+
+CASES = {}
+
+
+def case(fn):
+    CASES[fn.__name__] = fn
+    return fn
+
+
+# --- a fixed sphere (no integration) in a periodic box, flow driven by a body force along x ----------------------
+# 30^3 cells, d = 10 cells, 3000 steps (the drag has reached ~97 % of its steady value; every placement sees the
+# same transient, so comparing them at equal time compares their discretisations).
+def fixed_sphere_drag(ctx, offset, np=2, extra_fix=""):
+    c = 1.5e-3
+    r = Run(ctx, np, scene(ATOMS=atom(1, c + offset[0] * 1e-4, c + offset[1] * 1e-4, c + offset[2] * 1e-4, 1e-3),
+                           FIX="body_force 7e-4 0 0 " + extra_fix, STEPS="3000", THERMO="1000"),
+            name="in.drag_%g_%g_%g" % tuple(offset))
+    r.expect_success()
+    return thermo(r)[-1]
+
+
+@case
+def drag_symmetry_np2(ctx):
+    # Sphere centred on a cell face plane in y and z: the set-up is mirror-symmetric in y and z, so the force
+    # across the flow is round-off only. 1e-10 relative leaves room for summation-order round-off (~1e-15 per cell).
+    for off in ([0, 0, 0], [0.25, 0, 0], [0.5, 0, 0]):
+        last = fixed_sphere_drag(ctx, off)
+        print("offset %s: F = (%.6g, %.3g, %.3g) N" % (off, last["fx"], last["fy"], last["fz"]))
+        check(last["fx"] > 0, "drag along the flow (+x) expected, got %g" % last["fx"])
+        for k in ("fy", "fz"):
+            check(abs(last[k]) <= 1e-10 * last["fx"], "force across the flow %s = %g (Fx %g)" % (k, last[k], last["fx"]))
+
+
+@case
+def drag_subcell_position_np2(ctx):
+    # The drag of the same sphere at 4 sub-cell positions differs by less than 1 % (the thesis: 2 %).
+    drags = []
+    for off in ([0, 0, 0], [0.25, 0, 0], [0.5, 0.5, 0], [0.3, 0.15, 0.4]):
+        drags.append(fixed_sphere_drag(ctx, off)["fx"])
+    spread = (max(drags) - min(drags)) / (sum(drags) / len(drags))
+    print("drag at 4 sub-cell positions: %s N, spread %.3g %% (tolerance 1 %%)" % (drags, 100 * spread))
+    check(spread < 0.01, "drag depends on the sub-cell position by %.3g %%" % (100 * spread))
+
+
+# --- a sphere rotating at fixed omega in a periodic box: torque -8 pi mu a^3 Omega -------------------------------
+# d = 16 cells in a 64^3 box (volume fraction 0.008: the periodic images change the torque by O(phi), < 1 %).
+# Omega a = 0.05 lattice velocity; 1500 steps = 2.3 a^2/nu, the rotlet near field is steady by then.
+def rotating_sphere(ctx, extra_fix="", np=2):
+    a, omega, c, L = 8e-4, 6.25, 3.2e-3, 6.4e-3
+    # LIGGGHTS' set command has no omega: a data file with a Velocities section gives it.
+    os.makedirs(ctx.workdir, exist_ok=True)
+    with open(os.path.join(ctx.workdir, "rotating.data"), "w") as f:
+        f.write("rotating sphere\n\n1 atoms\n1 atom types\n\n0 %g xlo xhi\n0 %g ylo yhi\n0 %g zlo zhi\n\n"
+                "Atoms\n\n1 1 %.12g 2500 %.12g %.12g %.12g\n\nVelocities\n\n1 0 0 0 0 0 %.12g\n"
+                % (L, L, L, 2 * a, c, c, c, omega))
+    r = Run(ctx, np, scene(BOX="read_data       rotating.data", FIX=extra_fix, STEPS="1500", THERMO="500"),
+            name="in.rotating")
+    r.expect_success()
+    last = thermo(r)[-1]
+    return last, -8 * math.pi * MU * a ** 3 * omega
+
+
+@case
+def rotating_torque_np2(ctx):
+    last, ref = rotating_sphere(ctx)
+    report("torque 8 pi mu a^3 Omega (noble, B2)", ref, last["tz"], 0.05)
+    check(abs(last["tx"]) < 1e-6 * abs(last["tz"]) and abs(last["ty"]) < 1e-6 * abs(last["tz"]),
+          "torque off the rotation axis: %s" % last)
+
+
+# --- momentum of fluid + particles in a periodic box without gravity ---------------------------------------------
+@case
+def momentum_periodic_np2(ctx):
+    atoms = atom(1, 1.0e-3, 1.5e-3, 1.5e-3, 8e-4, v=[0.003, 0.001, 0]) + \
+        atom(2, 2.1e-3, 1.4e-3, 1.7e-3, 8e-4, v=[-0.001, 0.002, 0.001]) + \
+        atom(3, 1.6e-3, 2.5e-3, 0.6e-3, 6e-4, v=[0.0, -0.002, 0.003])
+    r = Run(ctx, 2, scene(ATOMS=atoms, FIX="diagnostics 1", INTEGRATE="fix integr all nve/sphere", STEPS="600",
+                          THERMO="100"), name="in.momentum")
+    r.expect_success()
+    rows = thermo(r)
+    # Bookkeeping of the impulses: the fluid takes -F_n dt at every step n = 0..N (step 0 at set-up); velocity
+    # Verlet gives the particles F_n dt in two halves, so at step N they miss 1/2 (F_0 + F_N) dt. With that,
+    # particles + fluid = the particles' initial momentum, to round-off (1e-9 of it: thermo prints 15 digits,
+    # the fluid momentum is a sum over 27000 cells).
+    dt = 1e-3
+    p0 = [rows[0]["p" + k] for k in "xyz"]
+    scale = math.sqrt(sum(v * v for v in p0))
+    worst = 0
+    for row in rows:
+        for k, ref in zip("xyz", p0):
+            total = row["p" + k] + row["P" + k] + 0.5 * (rows[0]["f" + k] + row["f" + k]) * dt
+            worst = max(worst, abs(total - ref) / scale)
+    print("momentum of fluid + particles: largest change %.3g of the initial momentum (tolerance 1e-9)" % worst)
+    check(worst < 1e-9, "momentum not conserved: change %.3g of the initial" % worst)
+    moved = abs(rows[-1]["px"] - rows[0]["px"]) / scale
+    check(moved > 0.05, "the particles should lose momentum to the fluid (lost %.3g)" % moved)
+
+
+WALLED = dict(BOUNDARY="p p f", NU="1e-4", DTLB="1e-5", DT="2.5e-6", EVERY="4",
+              INTEGRATE="fix integr all nve/sphere")
+GRAVITY_FLOOR = ("fix gravi all gravity 9.81 vector 0.0 0.0 -1.0\n"
+                 "fix floor all wall/gran model hertz tangential history primitive type 1 zplane 0.0\n")
+
+
+# --- np 1, 2 and 4 give the same trajectories --------------------------------------------------------------------
+@case
+def rank_independence(ctx):
+    # Three spheres (6 cells) straddling the cuts (x = 1.5e-3 m on 2 ranks; and z = 1.5e-3 m on 4) and thrown
+    # across them at 0.05 m/s (0.005 lattice), under gravity, above the floor.
+    atoms = atom(1, 1.3e-3, 1.5e-3, 2.2e-3, 6e-4, v=[0.05, 0, 0]) + \
+        atom(2, 1.6e-3, 0.8e-3, 1.6e-3, 6e-4, v=[-0.03, 0.01, -0.04]) + \
+        atom(3, 0.2e-3, 2.4e-3, 1.0e-3, 6e-4, v=[-0.04, 0, 0.05])  # crosses the periodic face x = 0
+    # nu = 1e-5 m^2/s, dt_LB = 1e-4 s = 40 DEM steps: the particles keep their speed for ~5e-3 s (in the WALLED
+    # fluid, 10 times more viscous, they would stop within 3e-5 m).
+    base = dict(WALLED, NU="1e-5", DTLB="1e-4", EVERY="40", ATOMS=atoms, EXTRA=GRAVITY_FLOOR, STEPS="4000",
+                THERMO="800")
+    runs = {}
+    for np, procs in ((1, "1 1 1"), (2, "2 1 1"), (4, "2 1 2")):
+        r = Run(ctx, np, scene(PROCESSORS=procs, **base), name="in.np%d" % np)
+        r.expect_success()
+        runs[np] = dump_positions(r)
+    ref = runs[1]
+    worst, travelled = 0, 0
+    for np in (2, 4):
+        for step, atoms_ in ref.items():
+            for i, a in atoms_.items():
+                worst = max(worst, max(abs(p - q) for p, q in zip(a[:3], runs[np][step][i][:3])))
+                travelled = max(travelled, math.dist(a[:3], ref[0][i][:3]))
+    # Ranks sum a particle's cell forces in another order (partial sums, then reverse comm): round-off 1e-16
+    # relative per force; over 4000 steps it stays far below 1e-12 m (the particles move ~4e-4 m).
+    print("np 1/2/4: largest position difference %.3g m, particles moved up to %.3g m" % (worst, travelled))
+    check(travelled > 1e-4, "the particles should move (moved %g m)" % travelled)
+    check(worst < 1e-12, "trajectories depend on the rank count: %g m" % worst)
+
+
+# --- hard cases: no NaN, no spurious repulsion, mass conserved ----------------------------------------------------
+@case
+def hard_cases_np2(ctx):
+    atoms = atom(1, 1.5e-3, 1.5e-3, 0.6e-3, 6e-4, v=[0, 0, -0.5]) + \
+        atom(2, 0.8e-3, 0.8e-3, 1.5e-3, 6e-4) + atom(3, 0.8e-3, 1.4e-3, 1.5e-3, 6e-4) + \
+        atom(4, 2.2e-3, 2.2e-3, 2.7e-3, 6e-4)
+    # 1: hits the floor at 0.5 m/s (0.05 lattice, Mach 0.087); 2-3: in contact; 4: touching the top wall.
+    r = Run(ctx, 2, scene(ATOMS=atoms, FIX="diagnostics 10", STEPS="1600", THERMO="200", **dict(
+        WALLED, EXTRA=GRAVITY_FLOOR +
+        "fix top all wall/gran model hertz tangential history primitive type 1 zplane 3e-3")), name="in.hard")
+    r.expect_success()
+    rows = thermo(r)
+    drift = max(abs(row["drift"]) for row in rows)
+    print("hard cases: largest mass drift %.3g (tolerance 1e-12)" % drift)
+    check(drift < 1e-12, "mass drift %g" % drift)
+    pos = dump_positions(r)
+    last = pos[max(pos)]
+    check(all(0 < a[2] < 3e-3 for a in last.values()), "a particle left the box: %s" % last)
+    check(last[4][2] < 2.7e-3 + 1e-5, "particle at the top pushed up (spurious repulsion): z = %g" % last[4][2])
+
+
+class Context:
+    def __init__(self, argv):
+        if "--" not in argv:
+            sys.exit(__doc__)
+        sep = argv.index("--")
+        args, self.mpirun = argv[:sep], argv[sep + 1:]
+        self.case, self.exe, workdir = args
+        self.exe = os.path.abspath(self.exe)
+        self.workdir = os.path.join(os.path.abspath(workdir), self.case)
+
+
+def main():
+    if sys.argv[1:] == ["list"]:
+        print("\n".join(CASES))
+        return 0
+    ctx = Context(sys.argv[1:])
+    if ctx.case not in CASES:
+        sys.exit("unknown case %s; cases: %s" % (ctx.case, " ".join(CASES)))
+    try:
+        CASES[ctx.case](ctx)
+    except Failure as f:
+        print("FAIL %s: %s" % (ctx.case, f))
+        return 1
+    print("PASS %s" % ctx.case)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
