@@ -55,12 +55,14 @@ int run(const std::string& path) {
   int ranks = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   OutputUnits out_units;
+  double force_si = 0;  // N per lattice force; 0: no SI columns in the force log
   if (scene.si) {
     const Units units(UnitsInput{scene.dx, scene.nu, scene.rho, scene.fluid.tau, 0, 0});
     out_units.length = units.dx();
     out_units.velocity = units.velocity_to_si(1.0);
     out_units.pressure = units.pressure_difference_to_si(1.0);
     out_units.time = units.dt();
+    force_si = units.force_to_si(1.0);
     say("%s\n", units.summary().c_str());
   }
   std::array<bool, 3> periodic{};
@@ -85,6 +87,20 @@ int run(const std::string& path) {
   if (output && solver.time() % scene.output_every == 0) output->write();
   say("%10s %16s %12s %12s %12s %12s %10s\n", "step", "mass", "drift", "momentum_x", "momentum_y", "momentum_z",
       "max_Mach");
+  // Rank 0 writes the force log; closed (flushed) on every way out of run(), also after an instability.
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> force_log(nullptr, &std::fclose);
+  if (scene.force_log_every > 0) {
+    int opened = 1;
+    if (g_rank == 0) {
+      force_log.reset(std::fopen(scene.force_log_file.c_str(), "a"));
+      opened = force_log != nullptr;
+    }
+    MPI_Bcast(&opened, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    if (!opened) throw Error("force_log: cannot open '" + scene.force_log_file + "' for appending");
+    if (force_log)
+      std::fprintf(force_log.get(), "# lbm-run %s: force of the fluid on the solid voxels per step: step fx fy fz "
+                   "(lattice)%s\n", path.c_str(), force_si > 0 ? " fx fy fz (N)" : "");
+  }
   const double t0 = MPI_Wtime();
   try {
     while (solver.time() < end) {
@@ -94,6 +110,15 @@ int run(const std::string& path) {
         const Diagnostics& d = solver.last_diagnostics();
         say("%10ld %16.8f %12.3e %12.4e %12.4e %12.4e %10.4f\n", t, d.mass, (d.mass - m0) / m0, d.momentum[0],
             d.momentum[1], d.momentum[2], d.max_mach);
+      }
+      if (scene.force_log_every > 0 && t % scene.force_log_every == 0) {
+        const std::array<double, 3> f = solver.solid_force();  // collective
+        if (force_log) {
+          std::FILE* out = force_log.get();
+          std::fprintf(out, "%ld %.10e %.10e %.10e", t, f[0], f[1], f[2]);
+          if (force_si > 0) std::fprintf(out, " %.10e %.10e %.10e", f[0] * force_si, f[1] * force_si, f[2] * force_si);
+          std::fprintf(out, "\n");
+        }
       }
       if (output && t % scene.output_every == 0) output->write();
       if (scene.checkpoint_every > 0 && t % scene.checkpoint_every == 0) save_checkpoint(solver, scene.checkpoint_file);
@@ -107,6 +132,7 @@ int run(const std::string& path) {
     return 3;
   }
   const double seconds = MPI_Wtime() - t0;
+  force_log.reset();
   if (scene.checkpoint_every > 0) save_checkpoint(solver, scene.checkpoint_file);
   const double cells = double(scene.size[0]) * scene.size[1] * scene.size[2];
   say("lbm-run: %ld steps in %.2f s: %.1f MLUPS\n", scene.steps, seconds, cells * scene.steps / seconds / 1e6);

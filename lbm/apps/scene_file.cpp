@@ -146,6 +146,9 @@ Scene read_scene(const std::string& path) {
     } else if (key == "checkpoint") {
       s.checkpoint_every = r.integer("steps between checkpoints", 1);
       s.checkpoint_file = r.word("a checkpoint file");
+    } else if (key == "force_log") {
+      s.force_log_every = r.integer("steps between force lines", 1);
+      s.force_log_file = r.word("a force log file");
     } else if (key == "restart") {
       s.restart_file = r.word("a checkpoint file");
     } else if (key == "procs") {

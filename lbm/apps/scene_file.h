@@ -17,6 +17,9 @@
 //   diagnostics N                      print mass, momentum, max |u|, Mach every N steps (default 100)
 //   output N PREFIX                    HDF5 + XDMF every N steps (default: none)
 //   checkpoint N FILE                  write a checkpoint every N steps, and at the end
+//   force_log N FILE                   every N steps append "step fx fy fz" to FILE (rank 0 writes): the force of
+//                                      the fluid on all solid voxels (sphere, mask) during that step, by momentum
+//                                      exchange, lattice units; with si also fx fy fz in N
 //   restart FILE                       start from a checkpoint
 //   procs PX PY PZ                     rank grid (default: balanced)
 //   si DX NU RHO                       cell size (m), kinematic viscosity (m^2/s), density (kg/m^3): the run
@@ -51,6 +54,8 @@ struct Scene {
   std::string output_prefix;
   long checkpoint_every = 0;
   std::string checkpoint_file;
+  long force_log_every = 0;  // force_log
+  std::string force_log_file;
   std::string restart_file;
   Int3 procs{0, 0, 0};
   bool si = false;

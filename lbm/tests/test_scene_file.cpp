@@ -67,6 +67,8 @@ TEST(SceneFile, EachErrorNamesLineAndKeyword) {
   expect_error(kValid + "tau 0.6 0.7\n", "tau: unexpected '0.7' at the end of the line");
   expect_error(kValid + "viscosity 0.1\n", "bad.scene:3: viscosity: unknown keyword");
   expect_error(kValid + "face x periodic\nface xlo wall\n", "periodic faces come in pairs: xlo is wall but xhi is periodic");
+  expect_error(kValid + "force_log 0 f.txt\n", "bad.scene:3: force_log: expects steps between force lines (an integer >= 1)");
+  expect_error(kValid + "force_log 10\n", "bad.scene:3: force_log: expects a force log file");
 }
 
 TEST(SceneFile, MissingFile) {
