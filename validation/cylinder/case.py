@@ -1,0 +1,118 @@
+"""Flow past a fixed circular cylinder (thesis 5.2), quasi-2D: one periodic cell thick, the cylinder a voxel disc.
+
+The force is the momentum exchange on the solid voxels (lbm-run force_log), c_D = F_x / (1/2 rho0 u^2 d),
+c_L = F_y / (1/2 rho0 u^2 d), per unit span (the lattice is one cell thick).
+
+References (unbounded flow):
+  Re = 20: c_D = 2.045, Re = 40: c_D = 1.522 (Dennis & Chang 1970, J. Fluid Mech. 42, steady Navier-Stokes;
+           Tritton 1959, J. Fluid Mech. 6, measured 2.05 / 1.52 within a few per cent).
+  Re = 100: mean c_D = 1.336 (Li et al. 2009 as quoted by the thesis; published values span 1.33-1.36),
+           St = f d / u = 0.1645 (Williamson 1996, Annu. Rev. Fluid Mech. 28, St = -3.3265/Re + 0.1816 + 1.6e-4 Re).
+The domain is periodic in y (a row of cylinders H apart): the blockage d/H raises c_D; each run records d/H and
+the medium/full modes include a width study at fixed d.
+"""
+import os
+
+import numpy as np
+
+TITLE = "circular cylinder, quasi-2D, Re = 20, 40 (steady c_D) and 100 (mean c_D, Strouhal)"
+DESCRIPTION = ("Voxel disc of diameter d cells in a one-cell-thick periodic layer; velocity inlet 10 d upstream, "
+               "outflow 20 d downstream (Re 100: 8 d and 12 d), periodic sides H apart; TRT (Lambda = 3/16). Steady c_D: "
+               "mean of the last quarter of the run (averages the acoustic ringing of the start). Re 100: mean c_D "
+               "over whole shedding periods of the last 40 %, St from the period of the lift.")
+REFERENCE = ("Dennis & Chang 1970 (c_D 2.045 at Re 20, 1.522 at Re 40); Li et al. 2009 (c_D 1.336 at Re 100); "
+             "Williamson 1996 (St 0.1645 at Re 100)")
+THESIS = {"Re20": "— (reference 2.09 quoted, no run)", "Re40": "— (reference 1.56 quoted, no run)",
+          "Re100": "c_D 1.226 (8.2 % low) at d = 40, 2000 x 2000, tau 0.6"}
+REF = {"Re20": {"c_D": 2.045}, "Re40": {"c_D": 1.522}, "Re100": {"c_D": 1.336, "St": 0.1645}}
+
+# (series, d, H/d) per mode; medium and full add a width study at fixed d.
+PLAN = {
+    "quick": [("Re20", 8, 16), ("Re40", 8, 16), ("Re100", 12, 16)],
+    "medium": [("Re20", 8, 16), ("Re20", 16, 16), ("Re20", 8, 32), ("Re40", 8, 16),
+               ("Re100", 12, 16), ("Re100", 16, 16), ("Re100", 12, 32)],
+    "full": [(s, d, 32) for s in ("Re20", "Re40") for d in (10, 20, 40)] + [("Re100", d, 32) for d in (12, 20, 40)] +
+            [("Re20", 20, w) for w in (16, 64)] + [("Re100", 20, w) for w in (16, 64)],
+}
+# Re 100 needs d >= 12: the cell Reynolds number u dx / nu = Re / d must stay below ~10 for TRT near tau = 1/2
+# (d = 8, tau 0.519, blew up once the wake reached the outflow, with TRT, TRT Lambda 1/4 and MRT alike).
+
+
+def _params(series, d, width):
+    re = float(series[2:])
+    u = 0.05 if re < 100 else 0.08  # Ma 0.09 / 0.14
+    nu = u * d / re
+    tau = 0.5 + 3 * nu
+    up, down = (10, 20) if re < 100 else (8, 12)  # Re 100: shorter (cost, 2.5 x more steps per d/u at fixed tau)
+    nx, ny = (up + down) * d, width * d
+    t_conv = d / u  # convective time, steps
+    steps = int((60 if re < 100 else 80) * t_conv) // 2 * 2  # Re 100: shedding by ~30 d/u from the offset disc
+    # Re 100: the disc sits 0.3 cells off the symmetry line, so shedding starts from the voxel asymmetry, not
+    # from round-off (which would take many more periods).
+    cy = ny / 2 + (0.3 if re >= 100 else 0.0)
+    return dict(nx=nx, ny=ny, d=d, width=width, blockage=f"{1 / width:.4f}", re=re, collision="trt",
+                tau=f"{tau:.6f}", u=u, cx=up * d, cy=cy, radius=d / 2, steps=steps, diag=steps // 10,
+                log_every=2 if re >= 100 else 10)
+
+
+def runs(mode):
+    out = []
+    for series, d, width in PLAN[mode]:
+        p = _params(series, d, width)
+        out.append(dict(name=f"{series}_d{d}_H{width}d", series=series, template="cylinder.scene.in", params=p,
+                        size=(p["nx"], p["ny"], 1), ranks=1,  # quasi-2D: 1 rank ran 2-3 x faster than 2 here
+                        settings=dict(Re=int(p["re"]), d=d, H_over_d=width, tau=p["tau"], u=p["u"])))
+    return out
+
+
+def tolerance(run, mode, quantity):
+    d, width = run["settings"]["d"], run["settings"]["H_over_d"]
+    # Two allowances added: the voxel disc's effective diameter is uncertain by ~ half a cell, which moves c_D
+    # (and Re) by ~ 0.6/d; the periodic row H apart raises c_D by ~ 2 d/H (our Re 100, d = 12 runs with the inlet
+    # 5 d upstream: +19 % at H = 8 d, +14 % at H = 16 d). The period (St) is about half as sensitive to both.
+    if quantity == "St":
+        return round(0.3 / d + 1.0 / width, 4), "St: 0.3/d (staircase) + d/H (blockage)"
+    return round(0.6 / d + 2.0 / width, 4), "c_D: 0.6/d (staircase disc, ~half a cell in diameter) + 2 d/H (blockage of the periodic row)"
+
+
+def _forces(work):
+    data = np.loadtxt(os.path.join(work, "forces.txt"), comments="#")
+    return data[:, 0], data[:, 1], data[:, 2]
+
+
+def evaluate(run, work):
+    p = run["params"]
+    t, fx, fy = _forces(work)
+    q = 0.5 * 1.0 * p["u"] ** 2 * p["d"]  # dynamic pressure times frontal length, per unit span
+    cd, cl = fx / q, fy / q
+    extra = {"d/H": p["blockage"]}
+    series = run["series"]
+    if series != "Re100":
+        n = len(t)
+        last, prev = cd[3 * n // 4:], cd[n // 2:3 * n // 4]
+        value = last.mean()
+        extra["drift last quarters"] = f"{100 * (value / prev.mean() - 1):+.3f} %"
+        extra["max |c_L|"] = f"{np.abs(cl[3 * n // 4:]).max():.2e}"
+        ref = REF[series]["c_D"]
+        return [dict(quantity="c_D", value=float(value), reference=ref, error=float(value / ref - 1), extra=extra)]
+    n = len(t)
+    tail = slice(int(0.6 * n), n)
+    tt, ll, dd = t[tail], cl[tail], cd[tail]
+    up = np.where((ll[:-1] < 0) & (ll[1:] >= 0))[0]
+    if len(up) < 3:
+        extra["shedding"] = "not established"
+        return [dict(quantity="c_D", value=float(dd.mean()), reference=REF[series]["c_D"],
+                     error=float(dd.mean() / REF[series]["c_D"] - 1), extra=extra),
+                dict(quantity="St", value=0.0, reference=REF[series]["St"], error=-1.0, extra=extra)]
+    # Upward zero crossings, linearly interpolated: the period and whole periods for the mean drag.
+    tc = tt[up] - ll[up] * (tt[up + 1] - tt[up]) / (ll[up + 1] - ll[up])
+    period = (tc[-1] - tc[0]) / (len(tc) - 1)
+    st = p["d"] / (period * p["u"])
+    whole = (tt >= tc[0]) & (tt < tc[-1])
+    value = dd[whole].mean()
+    ref = REF[series]["c_D"]
+    extra["c_L amplitude"] = f"{0.5 * (ll[whole].max() - ll[whole].min()):.3f}"
+    extra["periods averaged"] = len(tc) - 1
+    return [dict(quantity="c_D", value=float(value), reference=ref, error=float(value / ref - 1), extra=extra),
+            dict(quantity="St", value=float(st), reference=REF[series]["St"],
+                 error=float(st / REF[series]["St"] - 1), extra=extra)]
