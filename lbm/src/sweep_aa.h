@@ -31,20 +31,31 @@ struct SweepArgs {
   const std::vector<Interval>* intervals = nullptr;
 };
 
-// One block of n cells starting at padded index k0: gather, collide, scatter. Called with n = kBlock (a constant,
-// so the copies become vector moves) for whole blocks and with the remainder at the end of an interval.
-template <bool Odd, class Collision>
-inline void sweep_block(double* f, std::size_t s, const std::array<std::ptrdiff_t, Q>& offset, std::size_t k0, int n,
-                        const Collision& collide) {
+// One block of cells starting at padded index k0: gather, collide, scatter. Full blocks (Full = true) have a
+// compile-time length kBlock, so copies become vector moves and the operator's loops have constant trip counts;
+// the remainder of an interval (n < kBlock cells) copies element-wise under a mask, never past the interval.
+template <bool Odd, bool Full, class Collision>
+inline void sweep_block(double* f, std::size_t s, const std::array<std::ptrdiff_t, Q>& offset, std::size_t k0,
+                        int n, const Collision& collide) {
   alignas(64) Block b;
   LBM_UNROLL for (int i = 0; i < Q; ++i) {
     const double* src = Odd ? f + inv[i] * s + k0 - offset[i] : f + i * s + k0;
-    for (int j = 0; j < n; ++j) b[i][j] = src[j];
+    if constexpr (Full) {
+      for (int j = 0; j < kBlock; ++j) b[i][j] = src[j];
+    } else {
+      for (int j = 0; j < kBlock; ++j)
+        if (j < n) b[i][j] = src[j];
+    }
   }
-  collide(b, n, k0);  // k0 lets an operator find per-cell data (e.g. solid fractions)
+  collide(b, Full ? kBlock : n, k0);  // k0 lets an operator find per-cell data (e.g. solid fractions)
   LBM_UNROLL for (int i = 0; i < Q; ++i) {
     double* dst = Odd ? f + i * s + k0 + offset[i] : f + inv[i] * s + k0;
-    for (int j = 0; j < n; ++j) dst[j] = b[i][j];
+    if constexpr (Full) {
+      for (int j = 0; j < kBlock; ++j) dst[j] = b[i][j];
+    } else {
+      for (int j = 0; j < kBlock; ++j)
+        if (j < n) dst[j] = b[i][j];
+    }
   }
 }
 
@@ -52,8 +63,9 @@ template <bool Odd, class Collision>
 void sweep(const SweepArgs& a, const Collision& collide) {
   for (const Interval& iv : *a.intervals) {
     int x = 0;
-    for (; x + kBlock <= iv.length; x += kBlock) sweep_block<Odd>(a.f, a.stride, a.offset, iv.begin + x, kBlock, collide);
-    if (x < iv.length) sweep_block<Odd>(a.f, a.stride, a.offset, iv.begin + x, iv.length - x, collide);
+    for (; x + kBlock <= iv.length; x += kBlock)
+      sweep_block<Odd, true>(a.f, a.stride, a.offset, iv.begin + x, kBlock, collide);
+    if (x < iv.length) sweep_block<Odd, false>(a.f, a.stride, a.offset, iv.begin + x, iv.length - x, collide);
   }
 }
 
