@@ -1,4 +1,5 @@
-// The same scene on 1, 2 and 4 ranks gives the same fields (run with 4 ranks: the 1- and 2-rank solutions are
+// The same scene on 1, 2 and 4 ranks (uniform blocks, and uneven cuts with ranks out of grid order) gives the
+// same fields (run with 4 ranks: the 1- and 2-rank solutions are
 // computed on sub-communicators of the same job).
 //
 //   periodic x | walls y (ylo at rest, yhi moving) | velocity inlet zlo, outflow zhi | a solid block | body force
@@ -34,8 +35,8 @@ FluidConfig scene(CollisionModel model) {
 }
 
 // Velocity and density of every global cell, gathered on rank 0 of comm (zeros elsewhere).
-std::vector<double> run_and_gather(MPI_Comm comm, Int3 procs, CollisionModel model, long steps) {
-  auto s = test::make_solver(scene(model), kGlobal, comm, procs);
+std::vector<double> run_and_gather(MPI_Comm comm, const Decomposition& dec, CollisionModel model, long steps) {
+  auto s = std::make_unique<Solver>(comm, dec, scene(model));
   s->set_solid([](int x, int y, int z) { return x >= 3 && x < 6 && y >= 2 && y < 5 && z >= 6 && z < 9; });
   s->run(steps);
   std::vector<double> field(4 * std::size_t(kGlobal[0]) * kGlobal[1] * kGlobal[2], 0.0);
@@ -49,6 +50,17 @@ std::vector<double> run_and_gather(MPI_Comm comm, Int3 procs, CollisionModel mod
   MPI_Reduce(rank == 0 ? MPI_IN_PLACE : field.data(), field.data(), static_cast<int>(field.size()), MPI_DOUBLE,
              MPI_SUM, 0, comm);
   return field;
+}
+
+Decomposition uniform(Int3 procs) { return Decomposition::uniform(kGlobal, procs, {true, false, false}); }
+
+// Uneven cuts and ranks not in grid order, as a host code (LIGGGHTS) may impose them.
+Decomposition uneven() {
+  Decomposition d = uniform({2, 1, 2});
+  d.cuts[0] = {0, 3, 12};
+  d.cuts[2] = {0, 11, 16};
+  d.rank_of = {2, 0, 3, 1};
+  return d;
 }
 
 double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
@@ -69,10 +81,12 @@ TEST_P(RankIndependence, OneTwoFourRanksAgree) {
   MPI_Comm_split(MPI_COMM_WORLD, world_rank == 0 ? 0 : MPI_UNDEFINED, 0, &one);
   MPI_Comm_split(MPI_COMM_WORLD, world_rank < 2 ? 0 : MPI_UNDEFINED, 0, &two);
   std::vector<double> f1, f2, f4x, f4;
-  if (one != MPI_COMM_NULL) f1 = run_and_gather(one, {1, 1, 1}, GetParam(), steps);
-  if (two != MPI_COMM_NULL) f2 = run_and_gather(two, {1, 1, 2}, GetParam(), steps);  // cut across the flow
-  f4 = run_and_gather(MPI_COMM_WORLD, {2, 2, 1}, GetParam(), steps);                  // cuts across x and the walls
-  f4x = run_and_gather(MPI_COMM_WORLD, {1, 2, 2}, GetParam(), steps);
+  std::vector<double> f4u;
+  if (one != MPI_COMM_NULL) f1 = run_and_gather(one, uniform({1, 1, 1}), GetParam(), steps);
+  if (two != MPI_COMM_NULL) f2 = run_and_gather(two, uniform({1, 1, 2}), GetParam(), steps);  // cut across the flow
+  f4 = run_and_gather(MPI_COMM_WORLD, uniform({2, 2, 1}), GetParam(), steps);  // cuts across x and the walls
+  f4x = run_and_gather(MPI_COMM_WORLD, uniform({1, 2, 2}), GetParam(), steps);
+  f4u = run_and_gather(MPI_COMM_WORLD, uneven(), GetParam(), steps);
   if (world_rank == 0) {
     double umax = 0;
     for (std::size_t k = 0; k < f1.size(); k += 4) umax = std::max(umax, std::abs(f1[k + 3]));
@@ -80,6 +94,7 @@ TEST_P(RankIndependence, OneTwoFourRanksAgree) {
     EXPECT_LT(max_difference(f1, f2), 1e-12);
     EXPECT_LT(max_difference(f1, f4), 1e-12);
     EXPECT_LT(max_difference(f1, f4x), 1e-12);
+    EXPECT_LT(max_difference(f1, f4u), 1e-12) << "uneven cuts, permuted ranks";
   }
   if (one != MPI_COMM_NULL) MPI_Comm_free(&one);
   if (two != MPI_COMM_NULL) MPI_Comm_free(&two);
