@@ -22,7 +22,7 @@ std::string size_text(const Int3& n) {
 template <class Transfer>
 void for_each_population(const LocalGrid& grid, Transfer&& transfer) {
   const h5::Slab interior = h5::block(grid);
-  const h5::Slab memory{{grid.pz(), grid.py(), grid.px()}, {1, 1, 1}, interior.count};
+  const h5::Slab memory{{grid.pz(), grid.py(), grid.px()}, {1, 1, grid.x_origin()}, interior.count};
   for (int i = 0; i < Q; ++i) {
     h5::Slab file = interior;
     file.dims.insert(file.dims.begin(), Q);

@@ -19,7 +19,10 @@ struct LocalGrid {
   Int3 size{};                    // interior cells of this rank
 
   // Padded storage: one ghost layer per side. Cell (x,y,z) with -1 <= x <= size[0] (likewise y, z).
-  std::size_t px() const { return static_cast<std::size_t>(size[0]) + 2; }
+  // Each row holds x_origin() cells before x = 0 (the last of them is the ghost x = -1) and is a multiple of 8
+  // cells long, so that x = 0 of every row starts on a 64-byte boundary (aligned vector loads in the sweeps).
+  static constexpr std::size_t x_origin() { return 8; }
+  std::size_t px() const { return (x_origin() + static_cast<std::size_t>(size[0]) + 1 + 7) / 8 * 8; }
   std::size_t py() const { return static_cast<std::size_t>(size[1]) + 2; }
   std::size_t pz() const { return static_cast<std::size_t>(size[2]) + 2; }
   std::size_t padded_cells() const { return px() * py() * pz(); }
@@ -32,8 +35,8 @@ struct LocalGrid {
   // Index of local cell (x,y,z) in the padded storage, x fastest.
   std::size_t index(int x, int y, int z) const {
     assert(x >= -1 && x <= size[0] && y >= -1 && y <= size[1] && z >= -1 && z <= size[2]);
-    return (static_cast<std::size_t>(z + 1) * py() + static_cast<std::size_t>(y + 1)) * px() +
-           static_cast<std::size_t>(x + 1);
+    return (static_cast<std::size_t>(z + 1) * py() + static_cast<std::size_t>(y + 1)) * px() + x_origin() +
+           static_cast<std::size_t>(x);
   }
   // Index of local interior cell (x,y,z) in a dense interior array, x fastest (the order of output files).
   std::size_t interior_index(int x, int y, int z) const {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "lbm/aligned_vector.h"
 #include "lbm/config.h"
 #include "lbm/decomposition.h"
 #include "lbm/error.h"
@@ -106,7 +107,7 @@ class Solver {
   Int3 pos_{};
   int rank_ = 0;
   long time_ = 0;
-  std::vector<double> f_;
+  AlignedVector<double> f_;  // population i of padded cell k at f_[i * stride + k]
   std::vector<std::uint8_t> solid_;  // padded layout
   std::unique_ptr<Impl> impl_;
   Diagnostics last_diagnostics_;
