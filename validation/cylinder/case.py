@@ -24,6 +24,10 @@ REFERENCE = ("Dennis & Chang 1970 (c_D 2.045 at Re 20, 1.522 at Re 40); Li et al
              "Williamson 1996 (St 0.1645 at Re 100)")
 THESIS = {"Re20": "— (reference 2.09 quoted, no run)", "Re40": "— (reference 1.56 quoted, no run)",
           "Re100": "c_D 1.226 (8.2 % low) at d = 40, 2000 x 2000, tau 0.6"}
+ADVICE = ("Resolution is not the limit here (Re 20: d = 8 and d = 16 agree to 0.2 %), the domain is: the periodic "
+          "row at H = 16 d adds ~9 % to c_D at Re 20, H = 32 d ~6 %; extrapolated in d/H the Re 20 c_D is within 3 % of "
+          "Dennis & Chang. Choose d = 8-12 and spend the cells on width (H >= 32 d). Re 100 needs d >= 12 for "
+          "stability and is ~9 % high in mean c_D with the inlet 8 d upstream and Ma 0.14 (St within 2-4 %).")
 REF = {"Re20": {"c_D": 2.045}, "Re40": {"c_D": 1.522}, "Re100": {"c_D": 1.336, "St": 0.1645}}
 
 # (series, d, H/d) per mode; medium and full add a width study at fixed d.
@@ -67,12 +71,35 @@ def runs(mode):
 
 def tolerance(run, mode, quantity):
     d, width = run["settings"]["d"], run["settings"]["H_over_d"]
-    # Two allowances added: the voxel disc's effective diameter is uncertain by ~ half a cell, which moves c_D
-    # (and Re) by ~ 0.6/d; the periodic row H apart raises c_D by ~ 2 d/H (our Re 100, d = 12 runs with the inlet
-    # 5 d upstream: +19 % at H = 8 d, +14 % at H = 16 d). The period (St) is about half as sensitive to both.
+    # Two allowances added. The periodic row H apart raises c_D by ~ 2 d/H at these Re (measured, --medium: Re 20,
+    # d = 8: +9.6 % at H = 16 d, +6.1 % at H = 32 d; confinement decays slowly at low Re), allowed as 2.5 d/H. The
+    # voxel disc's effective diameter is uncertain by a fraction of a cell, allowed as 0.3/d (Re 20 at H = 16 d:
+    # d = 8 and d = 16 agree to 0.2 %). The period (St) is about half as sensitive to both.
     if quantity == "St":
-        return round(0.3 / d + 1.0 / width, 4), "St: 0.3/d (staircase) + d/H (blockage)"
-    return round(0.6 / d + 2.0 / width, 4), "c_D: 0.6/d (staircase disc, ~half a cell in diameter) + 2 d/H (blockage of the periodic row)"
+        return round(0.15 / d + 1.25 / width, 4), "St: 0.15/d (staircase) + 1.25 d/H (blockage)"
+    return round(0.3 / d + 2.5 / width, 4), "c_D: 0.3/d (staircase disc) + 2.5 d/H (blockage of the periodic row)"
+
+
+def derived(records):
+    """Domain-size extrapolation: where a series has two widths at the same d, c_D(H) = c_inf + k d/H fitted
+    through both (the confinement of a low-Re wake decays about as d/H, see the tolerance), against the reference."""
+    out = []
+    for series in REF:
+        for q in REF[series]:
+            runs = [r for r in records if r["series"] == series and r["quantity"] == q]
+            by_d = {}
+            for r in runs:
+                by_d.setdefault(r["settings"]["d"], {})[r["settings"]["H_over_d"]] = r["value"]
+            for d, by_w in sorted(by_d.items()):
+                if len(by_w) < 2:
+                    continue
+                (w1, v1), (w2, v2) = sorted(by_w.items())[-2:]
+                c_inf = (v2 * w2 - v1 * w1) / (w2 - w1)  # linear in 1/H through both points
+                ref = REF[series][q]
+                out.append(f"{series} {q}, d = {d}: H = {w1} d gives {v1:.4g}, H = {w2} d gives {v2:.4g}; "
+                           f"extrapolated to H -> infinity (linear in d/H): {c_inf:.4g}, "
+                           f"{100 * (c_inf / ref - 1):+.1f} % from the reference {ref}")
+    return out
 
 
 def _forces(work):

@@ -24,6 +24,9 @@ DESCRIPTION = ("Side n = 2a cells, TRT (Lambda = 3/16), tau = 0.8. periodic: bod
 REFERENCE = "series solution, mean velocity 0.1405770 G a^2 / mu (White 2006, eq. 3-48)"
 THESIS = {"periodic": "a = 100, 150 000 iterations (Table 4-4); no error given",
           "inlet": "flux lost along the duct: 1e-4 -> 9.69e-5 at L = 800 (3 %)"}
+ADVICE = ("Second order: the error falls 4x per doubling of n (+0.92 %, +0.24 %, +0.06 % at n = 10, 20, 40), "
+          "so 10 cells across a duct already give 1 %; the inlet/outflow set-up passes the inflow through every "
+          "section (worst section flux 3e-7 of rho0 u A at n = 10, 2e-8 at n = 20), unlike the thesis' 3 % loss.")
 K = 0.1405770
 TAU = 0.8
 NU = (TAU - 0.5) / 3
@@ -117,6 +120,6 @@ def evaluate(run, work):
     steady = next((s for i, (s, v) in enumerate(history)
                    if all(abs(w / final - 1) < 1e-3 for _, w in history[i:])), history[-1][0])
     extra["steps to steady"] = steady
-    extra["worst section flux"] = f"{100 * worst:.3f} %"
+    extra["worst section flux"] = f"{worst:.1e} (relative)"
     return [dict(quantity="mean velocity", value=float(value), reference=float(reference),
                  error=float(value / reference - 1), extra=extra)]
