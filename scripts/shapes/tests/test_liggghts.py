@@ -1,0 +1,76 @@
+"""The written particletemplate/multisphere file runs in the real LIGGGHTS (/usr/bin/liggghts, Debian 3.8.0):
+a template is fitted, the demo scene is generated from it and run for 200 steps; the log must show one inserted
+body ("a total of 1 particle templates"), as many atoms as spheres, no ERROR, and the body falling (the lowest atom
+moves down). Also the CLI end to end, and the seed rule."""
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from shapes import clump, generators, liggghts, voxio
+
+SCRIPTS = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+LIGGGHTS = shutil.which("liggghts") or "/usr/bin/liggghts"
+
+
+def _run_liggghts(script, cwd, steps):
+    cmd = [LIGGGHTS, "-in", str(script), "-log", "log.lammps", "-var", "nsteps", str(steps)]
+    if shutil.which("stdbuf"):   # LIGGGHTS' screen output is lost on MPI_Abort unless unbuffered
+        cmd = ["stdbuf", "-o0"] + cmd
+    p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=60)
+    return p.returncode, p.stdout + p.stderr
+
+
+@pytest.mark.skipif(not os.path.exists(LIGGGHTS), reason="LIGGGHTS not installed (scripts/setup installs it)")
+def test_template_runs_in_liggghts(tmp_path):
+    dx = 1e-4
+    t = generators.union_of_spheres([[-4 * dx, 0, 0], [5 * dx, dx, 0]], [7 * dx, 6 * dx], dx)
+    centres, radii, _ = clump.fit_clump(t, n_max=4)
+    liggghts.write_template(tmp_path / "two.in", centres, radii, ["test template"])
+    (tmp_path / "demo.in").write_text(liggghts.demo_script(tmp_path / "two.in"))
+    rc, out = _run_liggghts(tmp_path / "demo.in", tmp_path, 200)
+    assert rc == 0 and "ERROR" not in out, out[-3000:]
+    assert "a total of 1 particle templates" in out, "one multisphere body inserted\n" + out[-3000:]
+    rows = [ln.split() for ln in out.splitlines() if re.match(r"^\s+\d+\s+\d+\s+\S+\s+\S+\s*$", ln)]
+    rows = [r for r in rows if int(r[1]) > 0]
+    assert rows and all(int(r[1]) == len(radii) for r in rows), "atoms = spheres of the one body"
+    z = [float(r[2]) for r in rows]
+    assert z[-1] < z[0], f"the body falls: lowest atom z {z[0]} -> {z[-1]}"
+    mass = float(re.search(r"inserted 1 particle templates \(mass ([0-9.e+-]+)\)", out).group(1))
+    v_union = clump.fit_quality(centres, radii, t)["clump_volume"]
+    assert mass == pytest.approx(2500.0 * v_union, rel=0.03), "LIGGGHTS' Monte Carlo mass = rho x union volume"
+
+
+@pytest.mark.skipif(not os.path.exists(LIGGGHTS), reason="LIGGGHTS not installed (scripts/setup installs it)")
+def test_cli_make_clump_demo(tmp_path):
+    tool = [sys.executable, os.path.join(SCRIPTS, "lbm-shapes")]
+    run = lambda *a: subprocess.run(tool + list(a), capture_output=True, text=True, timeout=60, cwd=tmp_path)
+    p = run("make", "sphere-of-spheres", "2e-3", "8e-4", "6", "--voxel-size", "1e-4", "--out", "g.h5")
+    assert p.returncode == 0, p.stderr
+    p = run("info", "g.h5")
+    assert p.returncode == 0 and "sphericity (Wadell)" in p.stdout, p.stderr
+    p = run("clump", "g.h5", "--spheres", "7", "--out", "g.in")
+    assert p.returncode == 0 and "quality: volume error" in p.stdout, p.stderr
+    _, _, spheres = liggghts.read_template(tmp_path / "g.in")
+    assert len(spheres) == 7, "core + 6 bumps"
+    p = run("demo", "g.in", "--out", "demo.in")
+    assert p.returncode == 0, p.stderr
+    rc, out = _run_liggghts(tmp_path / "demo.in", tmp_path, 100)
+    assert rc == 0 and "ERROR" not in out and "a total of 1 particle templates" in out, out[-3000:]
+    p = run("clump", "g.h5", "--spheres", "3", "--seed", "10007", "--out", "x.in")
+    assert p.returncode == 0, "10007 is prime"
+    p = run("clump", "g.h5", "--spheres", "3", "--seed", "12345", "--out", "x.in")
+    assert p.returncode == 1 and "--seed must be a prime number above 10000" in p.stderr
+
+
+def test_template_file_round_trip(tmp_path):
+    c = np.array([[0.0, 0.0, 0.0], [1e-3, -2e-4, 3e-5]])
+    r = np.array([5e-4, 2.5e-4])
+    liggghts.write_template(tmp_path / "t.in", c, r, ["a", ""], fix_id="grain", density=2650)
+    fix_id, lines, spheres = liggghts.read_template(tmp_path / "t.in")
+    assert fix_id == "grain" and "density constant 2650 nspheres 2" in lines[0]
+    assert np.allclose(spheres[:, :3], c) and np.allclose(spheres[:, 3], r)
