@@ -74,3 +74,27 @@ def test_template_file_round_trip(tmp_path):
     fix_id, lines, spheres = liggghts.read_template(tmp_path / "t.in")
     assert fix_id == "grain" and "density constant 2650 nspheres 2" in lines[0]
     assert np.allclose(spheres[:, :3], c) and np.allclose(spheres[:, 3], r)
+
+
+@pytest.mark.skipif(not os.path.exists(LIGGGHTS), reason="LIGGGHTS not installed (scripts/setup installs it)")
+def test_committed_example_is_current_and_runs(tmp_path):
+    """inputs/shapes: sand_grain.vox -> sand_grain_clump.in -> clump_demo.in are what the tool writes today, and the
+    demo runs (the example is tested, not just committed)."""
+    root = os.path.dirname(SCRIPTS)
+    rel = "inputs/shapes/sand_grain_clump.in"
+    here = os.getcwd()
+    try:
+        os.chdir(root)                       # the demo names its template by the path it was generated with
+        demo = liggghts.demo_script(rel)
+    finally:
+        os.chdir(here)
+    assert demo == open(os.path.join(root, "inputs/shapes/clump_demo.in")).read(), \
+        "regenerate: scripts/lbm-shapes demo inputs/shapes/sand_grain_clump.in --out inputs/shapes/clump_demo.in"
+    t = voxio.read(os.path.join(root, "inputs/shapes/sand_grain.vox"))
+    centres, radii, _ = clump.fit_clump(t, n_max=10)
+    radii = clump.match_volume(centres, radii, t)
+    _, _, spheres = liggghts.read_template(os.path.join(root, rel))
+    assert np.allclose(spheres[:, :3], centres, atol=1e-12) and np.allclose(spheres[:, 3], radii, rtol=1e-6), \
+        "regenerate: scripts/lbm-shapes clump inputs/shapes/sand_grain.vox --spheres 10 --match-volume --out " + rel
+    rc, out = _run_liggghts(os.path.join(root, "inputs/shapes/clump_demo.in"), tmp_path, 200)
+    assert rc == 0 and "ERROR" not in out and "a total of 1 particle templates" in out, out[-3000:]
