@@ -5,6 +5,7 @@
   lbm-shapes clump FILE --spheres N --out TEMPLATE.in         multisphere clump for LIGGGHTS, with its quality
   lbm-shapes demo TEMPLATE.in --out SCENE.in                  tiny LIGGGHTS scene dropping that body on a wall
   lbm-shapes convert IN OUT                                   raw <-> HDF5
+  lbm-shapes accuracy                                         sphericity estimators vs analytic shapes
 """
 import argparse
 import json
@@ -43,13 +44,15 @@ def _info(a):
 
 def _clump(a):
     t = voxio.read(a.file)
-    centres, radii, info = clump.fit_clump(t, n_max=a.spheres, coverage=a.coverage, min_radius=a.min_radius)
+    centres, radii, info = clump.fit_clump(t, n_max=a.spheres, coverage=a.coverage, min_radius=a.min_radius,
+                                           separation=a.separation)
     if a.match_volume:
         radii = clump.match_volume(centres, radii, t)
     q = clump.fit_quality(centres, radii, t)
     f = factors.shape_factors(t)
     report = [
-        f"lbm-shapes clump {a.file} --spheres {a.spheres}" + (" --match-volume" if a.match_volume else ""),
+        f"lbm-shapes clump {a.file} --spheres {a.spheres} --separation {a.separation:g}"
+        + (" --match-volume" if a.match_volume else ""),
         f"template: {f['voxels']} voxels of {t.voxel_size:g} m, volume {f['volume']:.6g} m^3, "
         f"VED {f['ved']:.6g} m, sphericity {f['sphericity']:.4f}",
         f"clump: {len(radii)} spheres, covers {info['covered_fraction'] * 100:.1f} % of the template's voxels "
@@ -79,6 +82,11 @@ def _convert(a):
     print(f"wrote {a.output}")
 
 
+def _accuracy(a):
+    from . import accuracy
+    accuracy.print_table(tuple(a.resolutions))
+
+
 def parser():
     p = argparse.ArgumentParser(prog="lbm-shapes", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -105,6 +113,8 @@ def parser():
     c.add_argument("--coverage", type=float, default=None,
                    help="stop earlier once this fraction of the template's voxels is covered (0-1]")
     c.add_argument("--min-radius", type=float, default=1.0, help="smallest sphere radius, voxels (default 1)")
+    c.add_argument("--separation", type=float, default=0.7,
+                   help="overlap rule: no new centre within this many radii of an accepted sphere (default 0.7)")
     c.add_argument("--match-volume", action="store_true",
                    help="scale all radii by one factor so the union's volume equals the template's")
     c.add_argument("--out", required=True, help="LIGGGHTS include file to write")
@@ -121,6 +131,10 @@ def parser():
     d.add_argument("--out", required=True)
     d.add_argument("--steps", type=int, default=600)
     d.set_defaults(func=_demo)
+
+    acc = sub.add_parser("accuracy", help="table of the sphericity estimators on shapes with known psi")
+    acc.add_argument("--resolutions", type=int, nargs="+", default=[5, 10, 20], help="radii in voxels")
+    acc.set_defaults(func=_accuracy)
 
     v = sub.add_parser("convert", help="convert between raw and HDF5 (by file name)")
     v.add_argument("input")

@@ -8,8 +8,10 @@ Greedy coverage on the Euclidean distance transform (EDT):
      all voxels, with an inscribed radius of at least min_radius voxels.
   3. Each step takes the candidate that covers the most still-uncovered solid voxels (lazy greedy: a gain can only
      shrink as spheres are added, so stale gains in the heap are upper bounds and are re-evaluated when popped).
-     Overlap rule: a candidate whose centre lies inside an accepted sphere is dropped (it would stack on that sphere
-     and add contacts but little shape).
+     Overlap rule: a candidate whose centre lies within `separation` x r_i of an accepted sphere i (default 0.7) is
+     dropped: it would stack on that sphere and add contacts but little shape. 1.0 keeps every centre outside the
+     other spheres; 0.7 lets elongated shapes be covered by a denser chain (cylinder L/D = 3 with 12 spheres: IoU
+     0.90 against 0.81 at 1.0; the sand grain is unchanged).
   4. The accepted sphere's centre (within a voxel) and radius (within half a voxel of the inscribed one) are then refined to maximise
      (solid - fluid) voxels it covers, which puts its surface where the digitised surface is (candidates sit on
      voxel centres, and an inscribed radius is biased small by up to half a voxel: the union would lose volume).
@@ -95,7 +97,7 @@ def _refine(mask_flat, centre, r_in, shape):
 MAX_CANDIDATES = 3000
 
 
-def fit_clump(tmpl, n_max=10, coverage=None, min_radius=1.0, min_gain=None):
+def fit_clump(tmpl, n_max=10, coverage=None, min_radius=1.0, min_gain=None, separation=0.7):
     """Returns (centres [m, x y z, relative to the template's centre of mass], radii [m], info dict)."""
     from scipy import ndimage
     mask = np.asarray(tmpl.mask, dtype=bool)
@@ -107,6 +109,9 @@ def fit_clump(tmpl, n_max=10, coverage=None, min_radius=1.0, min_gain=None):
         raise ValueError(f"clump: --spheres must be at least 1, got {n_max}")
     if coverage is not None and not 0.0 < coverage <= 1.0:
         raise ValueError(f"clump: --coverage must be in (0, 1], got {coverage}")
+    if not 0.0 <= separation <= 2.0:
+        raise ValueError(f"clump: --separation must be in [0, 2] (units of the accepted sphere's radius), "
+                         f"got {separation}")
     if min_gain is None:
         min_gain = max(1, int(0.001 * nsolid))
     shape = mask.shape
@@ -136,8 +141,8 @@ def fit_clump(tmpl, n_max=10, coverage=None, min_radius=1.0, min_gain=None):
     covered = 0
     while heap and len(centres) < n_max:
         neg, i = heapq.heappop(heap)
-        if any(np.sum((cand[i] - c) ** 2) < r * r for c, r in zip(centres, radii)):
-            continue                        # overlap rule: centre inside an accepted sphere
+        if any(np.sum((cand[i] - c) ** 2) < (separation * r) ** 2 for c, r in zip(centres, radii)):
+            continue                        # overlap rule (see the module doc)
         g = gain(i)
         if g != -neg:                       # stale upper bound: re-queue with the current gain
             if g >= min_gain:

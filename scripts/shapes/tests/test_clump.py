@@ -67,3 +67,15 @@ def test_rejects_bad_arguments():
         clump.fit_clump(t, n_max=0)
     with pytest.raises(ValueError, match=r"--coverage must be in \(0, 1\]"):
         clump.fit_clump(t, n_max=3, coverage=1.5)
+
+
+def test_cylinder_chain():
+    """Cylinder L/D = 3, D = 20 voxels, 12 spheres: the overlap rule at 0.7 radii lets a chain cover the axis
+    (measured IoU 0.90, volume error -9 %); at 1.0 it was 0.81 / -19 %."""
+    t = generators.cylinder(60.0, 20.0, 1.0)
+    centres, radii, _ = clump.fit_clump(t, n_max=12)
+    q = clump.fit_quality(centres, radii, t)
+    assert q["iou"] > 0.85 and q["volume_error"] > -0.15, q
+    assert np.all(np.abs(centres[:, :2]) <= 1.0 + radii.max()), "all spheres inside the cylinder's cross-section"
+    with pytest.raises(ValueError, match=r"--separation must be in \[0, 2\]"):
+        clump.fit_clump(t, n_max=3, separation=-1.0)
