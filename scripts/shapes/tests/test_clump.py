@@ -77,6 +77,7 @@ def test_cylinder_chain():
     q = clump.fit_quality(centres, radii, t)
     assert q["iou"] > 0.85 and q["volume_error"] > -0.15, q
     reach = np.linalg.norm(centres[:, :2], axis=1) + radii
-    assert reach.max() <= 10.5, f"no sphere sticks out of the cylinder by more than half a voxel: {reach.max():.2f}"
+    # a fitted radius reaches at most the nearest fluid voxel centre: less than one voxel beyond R = 10
+    assert reach.max() < 11.0, f"no sphere sticks out of the cylinder by a voxel: {reach.max():.2f}"
     with pytest.raises(ValueError, match=r"--separation must be in \[0, 2\]"):
         clump.fit_clump(t, n_max=3, separation=-1.0)
