@@ -19,7 +19,7 @@ from . import clump, factors, generators, liggghts, voxio
 def _make(a):
     fn, names = generators.KINDS[a.kind]
     if len(a.sizes) != len(names):
-        raise ValueError(f"make {a.kind}: expected {len(names)} size(s) ({' '.join(names)}, metres"
+        raise ValueError(f"{a.kind}: expected {len(names)} size(s) ({' '.join(names)}, metres"
                          f"{'; count is an integer' if 'count' in names else ''}), got {len(a.sizes)}")
     if a.kind == "sand":
         t, psi, amp = generators.sand_grain(a.sizes[0], a.voxel_size, sphericity=a.sphericity, seed=a.seed)
