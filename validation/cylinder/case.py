@@ -30,42 +30,50 @@ ADVICE = ("Resolution is not the limit here (Re 20: d = 8 and d = 16 agree to 0.
           "stability and is ~9 % high in mean c_D with the inlet 8 d upstream and Ma 0.14 (St within 2-4 %).")
 REF = {"Re20": {"c_D": 2.045}, "Re40": {"c_D": 1.522}, "Re100": {"c_D": 1.336, "St": 0.1645}}
 
-# (series, d, H/d) per mode; medium and full add a width study at fixed d.
+# (series, d, H/d[, overrides]) per mode; medium and full add a width study at fixed d, and at Re 100 the inlet
+# distance (up: cells of d upstream) and the Mach number (u) as single-setting variants.
 PLAN = {
     "quick": [("Re20", 8, 16), ("Re40", 8, 16), ("Re100", 12, 16)],
     "medium": [("Re20", 8, 16), ("Re20", 16, 16), ("Re20", 8, 32), ("Re40", 8, 16),
-               ("Re100", 12, 16), ("Re100", 16, 16), ("Re100", 12, 32)],
+               ("Re100", 12, 16), ("Re100", 16, 16), ("Re100", 12, 32),
+               ("Re100", 12, 16, {"up": 16}), ("Re100", 16, 16, {"u": 0.04})],
     "full": [(s, d, 32) for s in ("Re20", "Re40") for d in (10, 20, 40)] + [("Re100", d, 32) for d in (12, 20, 40)] +
-            [("Re20", 20, w) for w in (16, 64)] + [("Re100", 20, w) for w in (16, 64)],
+            [("Re20", 20, w) for w in (16, 64)] + [("Re100", 20, w) for w in (16, 64)] +
+            [("Re100", 20, 32, {"up": 16}), ("Re100", 20, 32, {"u": 0.04})],
 }
 # Re 100 needs d >= 12: the cell Reynolds number u dx / nu = Re / d must stay below ~10 for TRT near tau = 1/2
 # (d = 8, tau 0.519, blew up once the wake reached the outflow, with TRT, TRT Lambda 1/4 and MRT alike).
 
 
-def _params(series, d, width):
+def _params(series, d, width, over=None):
+    over = over or {}
     re = float(series[2:])
-    u = 0.05 if re < 100 else 0.08  # Ma 0.09 / 0.14
+    u = over.get("u", 0.05 if re < 100 else 0.08)  # Ma 0.09 / 0.14
     nu = u * d / re
     tau = 0.5 + 3 * nu
     up, down = (10, 20) if re < 100 else (8, 12)  # Re 100: shorter (cost, 2.5 x more steps per d/u at fixed tau)
+    up = over.get("up", up)
     nx, ny = (up + down) * d, width * d
     t_conv = d / u  # convective time, steps
     steps = int((60 if re < 100 else 80) * t_conv) // 2 * 2  # Re 100: shedding by ~30 d/u from the offset disc
     # Re 100: the disc sits 0.3 cells off the symmetry line, so shedding starts from the voxel asymmetry, not
     # from round-off (which would take many more periods).
     cy = ny / 2 + (0.3 if re >= 100 else 0.0)
-    return dict(nx=nx, ny=ny, d=d, width=width, blockage=f"{1 / width:.4f}", re=re, collision="trt",
+    return dict(nx=nx, ny=ny, d=d, width=width, up=up, blockage=f"{1 / width:.4f}", re=re, collision="trt",
                 tau=f"{tau:.6f}", u=u, cx=up * d, cy=cy, radius=d / 2, steps=steps, diag=steps // 10,
                 log_every=2 if re >= 100 else 10)
 
 
 def runs(mode):
     out = []
-    for series, d, width in PLAN[mode]:
-        p = _params(series, d, width)
-        out.append(dict(name=f"{series}_d{d}_H{width}d", series=series, template="cylinder.scene.in", params=p,
+    for series, d, width, *rest in PLAN[mode]:
+        over = rest[0] if rest else {}
+        p = _params(series, d, width, over)
+        suffix = "".join(f"_{k}{v}" for k, v in over.items())
+        out.append(dict(name=f"{series}_d{d}_H{width}d{suffix}", series=series, template="cylinder.scene.in", params=p,
                         size=(p["nx"], p["ny"], 1), ranks=1,  # quasi-2D: 1 rank ran 2-3 x faster than 2 here
-                        settings=dict(Re=int(p["re"]), d=d, H_over_d=width, tau=p["tau"], u=p["u"])))
+                        settings=dict(Re=int(p["re"]), d=d, H_over_d=width, upstream_d=p["up"], tau=p["tau"],
+                                      u=p["u"])))
     return out
 
 
