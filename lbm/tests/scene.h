@@ -9,20 +9,15 @@
 #include <memory>
 
 #include "lbm/solver.h"
+#include "test_util.h"
 
 namespace lbm::test {
-
-inline int comm_size(MPI_Comm comm) {
-  int n = 0;
-  MPI_Comm_size(comm, &n);
-  return n;
-}
 
 inline std::unique_ptr<Solver> make_solver(const FluidConfig& cfg, Int3 global, MPI_Comm comm = MPI_COMM_WORLD,
                                            Int3 procs = {0, 0, 0}) {
   std::array<bool, 3> periodic{};
   for (int a = 0; a < 3; ++a) periodic[a] = cfg.faces[2 * a].type == FaceType::Periodic;
-  if (procs[0] == 0) procs = Decomposition::balanced_procs(comm_size(comm), global);
+  if (procs[0] == 0) procs = Decomposition::balanced_procs(ranks(comm), global);
   return std::make_unique<Solver>(comm, Decomposition::uniform(global, procs, periodic), cfg);
 }
 

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "test_util.h"
 #include "lbm/checkpoint.h"
 #include "lbm/d3q19.h"
 #include "lbm/error.h"
@@ -29,16 +30,8 @@ using lbm::d3q19::Q;
 
 const Int3 kGlobal{7, 5, 3};
 
-int rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-int ranks() {
-  int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  return n;
-}
+using lbm::test::rank;
+using lbm::test::ranks;
 std::string dir() { return "checkpoint_np" + std::to_string(ranks()) + "/"; }
 
 // The lattice cut into one slab per rank along `axis`; the first ranks get the remainder.
@@ -67,15 +60,7 @@ std::uint64_t bits(double v) {
 // Padded storage with every value (interior and ghosts) set to `fill`.
 std::vector<double> storage(const LocalGrid& g, double fill) { return std::vector<double>(Q * g.stride(), fill); }
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const lbm::Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using lbm::test::error_of;
 
 TEST(Checkpoint, RoundTripIsBitExactOnAnotherDecomposition) {
   const LocalGrid writer = split(kGlobal, 0);

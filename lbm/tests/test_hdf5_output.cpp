@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "test_util.h"
 #include "lbm/error.h"
 #include "lbm/hdf5_output.h"
 
@@ -27,16 +28,8 @@ using lbm::LocalGrid;
 
 const Int3 kGlobal{7, 5, 3};
 
-int rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-int ranks() {
-  int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  return n;
-}
+using lbm::test::rank;
+using lbm::test::ranks;
 
 // The lattice cut into one slab per rank along `axis`; the first ranks get the remainder.
 LocalGrid split(const Int3& global, int axis) {
@@ -88,15 +81,7 @@ std::size_t count(const std::string& text, const std::string& what) {
   return n;
 }
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const lbm::Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using lbm::test::error_of;
 
 TEST(FieldWriter, WritesEveryBlockAndTheXdmfSidecar) {
   for (int axis = 0; axis < 3; ++axis) {

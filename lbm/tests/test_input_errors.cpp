@@ -4,18 +4,15 @@
 #include <cmath>
 
 #include "scene.h"
+#include "test_util.h"
 
 using namespace lbm;
 
 namespace {
 
 void expect_error(const std::function<void()>& call, const std::string& fragment) {
-  try {
-    call();
-    FAIL() << "expected an error containing '" << fragment << "'";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << "message: " << e.what();
-  }
+  const std::string msg = test::error_of(call);
+  EXPECT_NE(msg.find(fragment), std::string::npos) << "expected '" << fragment << "', got: " << msg;
 }
 
 FluidConfig valid() { return test::periodic_config(CollisionModel::TRT, 0.6); }

@@ -11,6 +11,7 @@
 
 #include "lbm/solver_io.h"
 #include "scene.h"
+#include "test_util.h"
 
 using namespace lbm;
 
@@ -72,7 +73,7 @@ void expect_bitwise_restart(long before, Int3 procs_write, Int3 procs_read) {
 TEST(Restart, BitForBitAfterOddStep) { expect_bitwise_restart(17, {0, 0, 0}, {0, 0, 0}); }
 TEST(Restart, BitForBitAfterEvenStep) { expect_bitwise_restart(18, {0, 0, 0}, {0, 0, 0}); }
 TEST(Restart, BitForBitOnAnotherDecomposition) {
-  if (test::comm_size(MPI_COMM_WORLD) != 2) GTEST_SKIP() << "needs 2 ranks";
+  if (test::ranks() != 2) GTEST_SKIP() << "needs 2 ranks";
   expect_bitwise_restart(17, {1, 1, 2}, {2, 1, 1});
 }
 
@@ -83,12 +84,8 @@ TEST(Restart, RefusesAnotherTau) {
   FluidConfig cfg = scene();
   cfg.tau = 0.9;
   auto b = test::make_solver(cfg, kSize);
-  try {
-    load_checkpoint(*b, "restart_tau.h5");
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("tau"), std::string::npos) << e.what();
-  }
+  const std::string msg = test::error_of([&] { load_checkpoint(*b, "restart_tau.h5"); });
+  EXPECT_NE(msg.find("written with another collision operator, tau"), std::string::npos) << msg;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "../apps/scene_file.h"
 #include "lbm/error.h"
+#include "test_util.h"
 
 using namespace lbm;
 
@@ -18,12 +19,8 @@ std::string write(const std::string& name, const std::string& text) {
 
 void expect_error(const std::string& text, const std::string& fragment) {
   const std::string path = write("bad.scene", text);
-  try {
-    app::read_scene(path);
-    FAIL() << "accepted:\n" << text;
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << "message: " << e.what();
-  }
+  const std::string msg = test::error_of([&] { app::read_scene(path); });
+  EXPECT_NE(msg.find(fragment), std::string::npos) << "scene:\n" << text << "expected '" << fragment << "', got: " << msg;
 }
 
 const std::string kValid = "size 8 6 4\nsteps 10\n";
@@ -72,12 +69,7 @@ TEST(SceneFile, EachErrorNamesLineAndKeyword) {
 }
 
 TEST(SceneFile, MissingFile) {
-  try {
-    app::read_scene("no_such.scene");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot open scene file 'no_such.scene'"), std::string::npos);
-  }
+  EXPECT_EQ(test::error_of([] { app::read_scene("no_such.scene"); }), "cannot open scene file 'no_such.scene'");
 }
 
 }  // namespace

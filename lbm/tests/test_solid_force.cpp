@@ -30,7 +30,7 @@ namespace {
 
 Int3 procs_for(MPI_Comm comm, int axis) {
   Int3 p{1, 1, 1};
-  p[axis] = test::comm_size(comm);
+  p[axis] = test::ranks(comm);
   return p;
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "test_util.h"
 #include "lbm/error.h"
 #include "lbm/voxel_mask.h"
 
@@ -37,15 +38,7 @@ std::string contents(const std::string& path) {
   return s.str();
 }
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const lbm::Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using lbm::test::error_of;
 
 TEST(VoxelMask, RawRoundTripWithTheDocumentedHeader) {
   const lbm::VoxelMask m = sample();

@@ -1,0 +1,34 @@
+#pragma once
+// Helpers shared by the tests: the message of an expected lbm::Error, and this rank / the rank count.
+#include <mpi.h>
+
+#include <string>
+
+#include "lbm/error.h"
+
+namespace lbm::test {
+
+// what() of the lbm::Error that f throws, or "no error".
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const lbm::Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+inline int rank(MPI_Comm comm = MPI_COMM_WORLD) {
+  int r = 0;
+  MPI_Comm_rank(comm, &r);
+  return r;
+}
+
+inline int ranks(MPI_Comm comm = MPI_COMM_WORLD) {
+  int n = 1;
+  MPI_Comm_size(comm, &n);
+  return n;
+}
+
+}  // namespace lbm::test
