@@ -24,10 +24,12 @@ REFERENCE = ("Dennis & Chang 1970 (c_D 2.045 at Re 20, 1.522 at Re 40); Li et al
              "Williamson 1996 (St 0.1645 at Re 100)")
 THESIS = {"Re20": "— (reference 2.09 quoted, no run)", "Re40": "— (reference 1.56 quoted, no run)",
           "Re100": "c_D 1.226 (8.2 % low) at d = 40, 2000 x 2000, tau 0.6"}
-ADVICE = ("Resolution is not the limit here (Re 20: d = 8 and d = 16 agree to 0.2 %), the domain is: the periodic "
-          "row at H = 16 d adds ~9 % to c_D at Re 20, H = 32 d ~6 %; extrapolated in d/H the Re 20 c_D is within 3 % of "
-          "Dennis & Chang. Choose d = 8-12 and spend the cells on width (H >= 32 d). Re 100 needs d >= 12 for "
-          "stability and is ~9 % high in mean c_D with the inlet 8 d upstream and Ma 0.14 (St within 2-4 %).")
+ADVICE = ("Resolution is not the limit at Re 20 (d = 8 and d = 16 agree to 0.2 %), the domain is: the periodic "
+          "row at H = 16 d adds ~9 % to c_D, H = 32 d ~6 %; extrapolated in d/H the Re 20 c_D is within 3 % of "
+          "Dennis & Chang. Choose d = 8-12 there and spend the cells on width (H >= 32 d). Re 100 needs d >= 12 "
+          "for stability; its mean c_D is 8-10 % high, and each change moves it by only 1-2 points: inlet 8 d -> "
+          "16 d upstream -1.8 (and St exact), d 12 -> 16 -1.0, H 16 d -> 32 d -1.1, Ma 0.14 -> 0.07 -0.8; the "
+          "boundary layer (~d/sqrt(Re), 1.2 cells at d = 12) wants d >= 20-40: the --full ladder.")
 REF = {"Re20": {"c_D": 2.045}, "Re40": {"c_D": 1.522}, "Re100": {"c_D": 1.336, "St": 0.1645}}
 
 # (series, d, H/d[, overrides]) per mode; medium and full add a width study at fixed d, and at Re 100 the inlet
