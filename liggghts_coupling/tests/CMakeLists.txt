@@ -51,12 +51,13 @@ if(LIGGGHTS_EXECUTABLE)
 endif()
 
 # Physics of the coupling (run_physics.py on physics.in): drag symmetry and sub-cell independence, rotating-sphere
-# torque, momentum conservation, np 1/2/4 trajectories, hard cases. About 3 minutes on 2 cores in all.
+# torque, momentum conservation, np 1/2/4 trajectories, hard cases, settling sphere. About 3 minutes on 2 cores in
+# all; cases over ~60 s carry the label "long" (scripts/test leaves them out; scripts/test --long runs them).
 function(coupling_physics_test case ranks)
   add_test(NAME coupling_physics_${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_physics.py ${case}
                    $<TARGET_FILE:liggghts-lbm> ${CMAKE_CURRENT_BINARY_DIR}/physics -- ${LBM_MPIRUN})
-  set_tests_properties(coupling_physics_${case} PROPERTIES PROCESSORS ${ranks} LABELS "e2e;physics" ${ARGN})
+  set_tests_properties(coupling_physics_${case} PROPERTIES PROCESSORS ${ranks} LABELS "e2e;physics;${ARGN}")
 endfunction()
 
 coupling_physics_test(drag_symmetry_np2 2)
@@ -65,3 +66,5 @@ coupling_physics_test(rotating_torque_np2 2)
 coupling_physics_test(momentum_periodic_np2 2)
 coupling_physics_test(rank_independence 4)
 coupling_physics_test(hard_cases_np2 2)
+coupling_physics_test(settling_sphere_d8_np2 2)
+coupling_physics_test(settling_sphere_d12_np2 2 long)

@@ -243,6 +243,103 @@ def hard_cases_np2(ctx):
     check(last[4][2] < 2.7e-3 + 1e-5, "particle at the top pushed up (spurious repulsion): z = %g" % last[4][2])
 
 
+# --- a sphere settling from rest in a periodic box: Schiller-Naumann terminal velocity, box-corrected -------------
+#
+#      +-----------------+   periodic in x, y, z; L = 4 d (solid fraction phi = pi/6 (d/L)^3 = 0.0082)
+#      |        ^ f_b    |   gravity -z on the sphere; with the fix's buoyancy -rho_f V g its net weight is
+#      |       ( )       |   W = (rho_p - rho_f) V g; body force f_b (+z) on the fluid
+#      |        | W      |
+#      +-----------------+
+#
+# Momentum balance: the sphere passes W to the fluid through the drag; without an opposing force the whole
+# periodic system would accelerate at W / M. The fix's body_force acts on the fluid with the weight (1 - B) of
+# each cell (collision_psm.h: (1 - B) Omega^f carries the Guo forcing), i.e. on the volume V_box - V outside the
+# sphere (to O(B - eps) in the surface cells), so f_b = W / (V_box - V) makes the net force on fluid + sphere zero:
+# the periodic-array set-up of Hasimoto 1959, a mean pressure gradient balancing the weight. Checked: the total
+# momentum stays below 1 % of the impulse W t an unbalanced box would gain (measured 0.2 %: the B - eps part).
+#
+# Reference: a sphere in a simple cubic array sedimenting at U relative to the zero-volume-flux frame feels the
+# Stokes drag 3 pi mu d U K(phi), K = 1 / (1 - 1.7601 phi^1/3 + phi - 1.5593 phi^2 + 3.9799 phi^8/3
+# - 3.0734 phi^10/3) (Hasimoto 1959, J. Fluid Mech. 5, 317; higher terms Sangani & Acrivos 1982, Int. J.
+# Multiphase Flow 8, 343; the series matches Zick & Homsy 1982 to 0.1 % at phi = 0.027). The box correction is
+# applied to the Stokes part of Schiller-Naumann (1933), c_D = 24/Re (K + 0.15 Re^0.687), and the terminal velocity
+# solves W = 3 pi mu d U (K + 0.15 Re^0.687). U is measured as (1 - phi)(U_p - u_fluid), u_fluid the mean velocity
+# of the fluid outside the sphere (the fix's fluid momentum minus the fluid inside the sphere, moving with it).
+#
+# Re = 0.1, not 1-10: Hasimoto's correction is a Stokes result and holds while the box is inside the Oseen length
+# nu/U, i.e. Re L/d < 1. Measured at d = 8 cells (tau 0.8): velocity error +8.5 % at Re 0.05, +11.7 % at Re 0.3,
+# +17 % at Re 1 - the excess over the Stokes-limit error is the reference failing (inertia screens the periodic
+# images), not the fluid. The Stokes-limit error itself (+8.5 % at d = 8, +4.9 % at d = 12, tau 1.0: +10 % at d = 8)
+# fits a hydrodynamic radius 0.2 cells smaller than the geometric one (drag ~ a K(a): 1.54 % per % of radius).
+def settling_sphere(ctx, d_cells, steps, re_target=0.1, rho_p=2000.0, np=2, tau=0.8):
+    dx, rho_f, dt = 1e-4, 1000.0, 1e-3
+    nu = (tau - 0.5) * dx ** 2 / (3 * dt)
+    mu = rho_f * nu
+    d, L = d_cells * dx, 4 * d_cells * dx
+    V, Vbox = math.pi / 6 * d ** 3, L ** 3
+    phi = V / Vbox
+    c3 = phi ** (1.0 / 3.0)
+    K = 1.0 / (1 - 1.7601 * c3 + phi - 1.5593 * phi ** 2 + 3.9799 * phi ** (8 / 3.) - 3.0734 * phi ** (10 / 3.))
+    re = lambda U: U * d / nu
+    drag = lambda U: 3 * math.pi * mu * d * U * (K + 0.15 * re(U) ** 0.687)  # the reference
+    drag_whole = lambda U: 3 * math.pi * mu * d * U * K * (1 + 0.15 * re(U) ** 0.687)  # K on the whole, for comparison
+    U_target = re_target * nu / d
+    W = drag(U_target)
+    g = W / ((rho_p - rho_f) * V)
+    f_b = W / (Vbox - V)
+
+    def terminal(drag_of):  # W = drag_of(U) by bisection (the drag grows with U)
+        lo, hi = 0.0, 10 * U_target
+        for _ in range(200):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if drag_of(mid) < W else (lo, mid)
+        return 0.5 * (lo + hi)
+    U_ref, U_mult = terminal(drag), terminal(drag_whole)
+    c = L / 2
+    r = Run(ctx, np, scene(LX="%g" % L, LY="%g" % L, LZ="%g" % L, ATOMS=atom(1, c, c, c, d, density=rho_p),
+                           EXTRA="fix gravi all gravity %.12g vector 0.0 0.0 -1.0\n" % g,
+                           NU="%.12g" % nu, FIX="body_force 0 0 %.12g diagnostics %d" % (f_b, steps // 10), INTEGRATE="fix integr all nve/sphere",
+                           STEPS=str(steps), THERMO=str(steps // 10)), name="in.settling_%d" % d_cells)
+    r.expect_success()
+    rows = thermo(r)
+    m_p = rho_p * V
+
+    def slip(row):
+        # Sphere velocity relative to the fluid outside it: the fluid momentum of the fix (entries 10-12) includes
+        # the fluid inside the sphere, which moves with it; superficial velocity = (1 - phi) x interstitial.
+        Up = row["pz"] / m_p
+        u_out = (row["Pz"] - rho_f * V * Up) / (rho_f * (Vbox - V))
+        return (1 - phi) * (u_out - Up)  # the fluid's mean velocity in the sphere's frame, +z for a falling sphere
+    U = [slip(row) for row in rows]
+    P = rows[-1]["pz"] + rows[-1]["Pz"]
+    print("settling d = %d cells, L = %d cells: phi %.4g, K %.4f, g %.4g m/s^2, f_b %.4g N/m^3, Re %.3g, "
+          "Mach %.3g" % (d_cells, 4 * d_cells, phi, K, g, f_b, re(U_ref), U_ref / 0.1 / math.sqrt(1 / 3.)))
+    print("slip velocity by time: %s m/s" % " ".join("%.5g" % u for u in U))
+    print("total momentum fluid + sphere %.3g kg m/s (sphere momentum %.3g); K on the whole correlation would give "
+          "U = %.5g m/s" % (P, rows[-1]["pz"], U_mult))
+    t = steps * 1e-3
+    print("net momentum fluid + sphere: %.3g of the impulse W t = %.3g kg m/s of an unbalanced box" % (P / (W * t), W * t))
+    check(abs(U[-1] - U[-2]) < 0.005 * abs(U[-1]), "not terminal yet: %s" % U[-3:])
+    check(abs(P) < 0.01 * W * t, "net momentum of fluid + sphere %g, W t = %g: body force unbalanced" % (P, W * t))
+    return U[-1], U_ref
+
+
+@case
+def settling_sphere_d12_np2(ctx):
+    # d = 12 cells, 48^3 box, 4000 steps = 1.7 L^2 / nu (the slowest periodic mode decays with L^2 / (4 pi^2 nu)).
+    # About 60 s on 2 cores: ctest label "long". Tolerance 7 %, not 5 %: see the hydrodynamic radius above.
+    U, U_ref = settling_sphere(ctx, 12, 4000)
+    report("terminal velocity Schiller-Naumann + Hasimoto (d 12)", U_ref, U, 0.07)
+
+
+@case
+def settling_sphere_d8_np2(ctx):
+    # The CI variant: d = 8 cells, 32^3 box, same phi and Re, 1800 steps = 1.75 L^2 / nu; ~7 s. Tolerance 12 %
+    # (measured +9 %): a wrong force scale (lattice to SI), a missing buoyancy or an unbalanced box is off by far more.
+    U, U_ref = settling_sphere(ctx, 8, 1800)
+    report("terminal velocity Schiller-Naumann + Hasimoto (d 8)", U_ref, U, 0.12)
+
+
 class Context:
     def __init__(self, argv):
         if "--" not in argv:
