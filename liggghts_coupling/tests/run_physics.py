@@ -325,20 +325,28 @@ def settling_sphere(ctx, d_cells, steps, re_target=0.1, rho_p=2000.0, np=2, tau=
 
 
 @case
+def settling_sphere_d8_np2(ctx):
+    # The quick variant: d = 8 cells, 32^3 box, 1800 steps = 6.9 L^2 / (4 pi^2 nu) (the e-folding time of the
+    # slowest periodic mode). Tolerance 12 % (measured +9.3 %): a wrong force scale (lattice to SI), a missing
+    # buoyancy or an unbalanced box is off by far more.
+    U, U_ref = settling_sphere(ctx, 8, 1800)
+    report("terminal velocity Schiller-Naumann + Hasimoto (d 8)", U_ref, U, 0.12)
+
+
+@case
 def settling_sphere_d12_np2(ctx):
-    # d = 12 cells, 48^3 box, 4000 steps = 1.7 L^2 / nu (the slowest periodic mode decays with L^2 / (4 pi^2 nu)).
-    # About 60 s on 2 cores: ctest label "long". Tolerance 7 %, not 5 %: see the hydrodynamic radius above.
+    # d = 12 cells, 48^3 box, 4000 steps (6.9 e-folding times as above), ~10 s on 2 cores. Tolerance 7 %
+    # (measured +5.7 %): the hydrodynamic radius (above) puts d = 12 just past 5 %.
     U, U_ref = settling_sphere(ctx, 12, 4000)
     report("terminal velocity Schiller-Naumann + Hasimoto (d 12)", U_ref, U, 0.07)
 
 
 @case
-def settling_sphere_d8_np2(ctx):
-    # The CI variant: d = 8 cells, 32^3 box, same phi and Re, 1800 steps = 1.75 L^2 / nu; ~7 s. Tolerance 12 %
-    # (measured +9 %): a wrong force scale (lattice to SI), a missing buoyancy or an unbalanced box is off by far more.
-    U, U_ref = settling_sphere(ctx, 8, 1800)
-    report("terminal velocity Schiller-Naumann + Hasimoto (d 8)", U_ref, U, 0.12)
-
+def settling_sphere_d16_np2(ctx):
+    # d = 16 cells, 64^3 box, 7200 steps (6.9 e-folding times), the 5 %; about a minute on 2 cores: ctest
+    # label "long".
+    U, U_ref = settling_sphere(ctx, 16, 7200)
+    report("terminal velocity Schiller-Naumann + Hasimoto (d 16)", U_ref, U, 0.05)
 
 class Context:
     def __init__(self, argv):
