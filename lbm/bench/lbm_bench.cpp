@@ -4,9 +4,11 @@
 //   mpirun -np R build/bin/lbm-bench [--n 256] [--steps 20] [--collision bgk|trt|mrt] [--force] [--les C] [--all]
 //
 // Prints one greppable line per configuration ("lbm-bench: ...") and, last, one JSON object for the main one.
-// MLUPS = N^3 steps / wall seconds / 1e6. Bytes per cell update = 19 reads + 19 writes of 8 bytes (AA pattern,
-// no write-allocate). Bandwidth reference: each rank updates a double array as large as its populations in place
-// (a[i] = s * a[i]), all ranks at once, best of several passes — the same traffic pattern as an in-place sweep.
+// MLUPS = N^3 steps / wall seconds / 1e6, best of 3 repetitions. Bytes per cell update = 19 reads + 19 writes of
+// 8 bytes (AA pattern, no write-allocate). Bandwidth reference: each rank updates a double array as large as its
+// populations in place (a[i] = s * a[i]), all ranks at once, best of several passes — the same traffic pattern as
+// an in-place sweep — measured before and after the kernels; the higher value is used, so the ratio is not
+// flattered by load that slowed the reference.
 #include <mpi.h>
 
 #include <algorithm>
@@ -108,11 +110,14 @@ Result run(const Options& o, const std::string& collision, bool force, double le
     u = {1e-3 * ((x * 7 + y * 3 + z) % 5), 0, 0};
   });
   s.run(2);  // warm up: page in, first halo exchange
-  MPI_Barrier(MPI_COMM_WORLD);
-  const double t0 = MPI_Wtime();
-  s.run(o.steps);
-  MPI_Barrier(MPI_COMM_WORLD);
-  const double seconds = MPI_Wtime() - t0;
+  double seconds = 1e300;
+  for (int repeat = 0; repeat < 3; ++repeat) {  // best of 3: the least disturbed by other load
+    MPI_Barrier(MPI_COMM_WORLD);
+    const double t0 = MPI_Wtime();
+    s.run(o.steps);
+    MPI_Barrier(MPI_COMM_WORLD);
+    seconds = std::min(seconds, MPI_Wtime() - t0);
+  }
   return {double(o.n) * o.n * o.n * o.steps / seconds / 1e6, s.sweep_name()};
 }
 
@@ -126,7 +131,7 @@ int main(int argc, char** argv) {
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   const double bytes = kBytesPerCellUpdate;
   const std::size_t cells_per_rank = std::size_t(o.n) * o.n * o.n / ranks;
-  const double bw = inplace_bandwidth(d3q19::Q * cells_per_rank);
+  double bw = inplace_bandwidth(d3q19::Q * cells_per_rank);
   auto report = [&](const Result& r) {
     if (rank == 0)
       std::printf("lbm-bench: kernel %-12s n %d ranks %d steps %d  %8.1f MLUPS  %6.1f GB/s  bw_ratio %.3f\n",
@@ -135,13 +140,17 @@ int main(int argc, char** argv) {
   if (rank == 0)
     std::printf("lbm-bench: in-place update bandwidth %.1f GB/s (%d ranks) -> roofline %.1f MLUPS at %.0f B/cell\n",
                 bw / 1e9, ranks, bw / bytes / 1e6, bytes);
-  if (o.all) {
-    for (const char* c : {"bgk", "trt", "mrt"}) report(run(o, c, false, 0));
-    report(run(o, "trt", true, 0));
-    report(run(o, "trt", false, 0.1));
+  std::vector<Result> results;
+  if (o.all) {  // every operator, and TRT with forcing / LES switched on
+    for (const char* c : {"bgk", "trt", "mrt"}) results.push_back(run(o, c, false, 0));
+    results.push_back(run(o, "trt", true, 0));
+    results.push_back(run(o, "trt", false, 0.1));
   }
   const Result main_result = run(o, o.collision, o.force, o.les);
-  report(main_result);
+  results.push_back(main_result);
+  bw = std::max(bw, inplace_bandwidth(d3q19::Q * cells_per_rank));
+  if (rank == 0) std::printf("lbm-bench: in-place update bandwidth, best before/after: %.1f GB/s\n", bw / 1e9);
+  for (const Result& r : results) report(r);
   if (rank == 0)
     std::printf("{\"mlups\": %.2f, \"bytes_per_cell\": %.0f, \"bandwidth_gbs\": %.2f, \"bw_ratio\": %.4f, "
                 "\"ranks\": %d, \"n\": %d, \"steps\": %d, \"kernel\": \"%s\"}\n",
