@@ -5,25 +5,11 @@
 #include <string>
 
 #include "coupling_error.h"
+#include "number_text.h"
 
 namespace lbm_coupling {
 namespace {
-
 const char* const kAxis = "xyz";
-
-std::string exact(double v) {
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
-}
-
-std::string brief(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 }  // namespace
 
 Int3 lattice_cells(const std::array<double, 3>& box_length, double dx) {

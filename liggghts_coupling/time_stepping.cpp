@@ -5,25 +5,12 @@
 #include <string>
 
 #include "coupling_error.h"
+#include "number_text.h"
 
 namespace lbm_coupling {
 namespace {
 
 constexpr double kCs2 = 1.0 / 3.0;
-
-// Values the user may copy into the input: enough digits to pass the 1e-9 check.
-std::string exact(double v) {
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
-}
-
-std::string brief(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // "tau 0.74" or "dt 0.0001": the LBM-side value that makes dt_LB equal `dt_lb`.
 std::string lbm_value(const CouplingConfig& c, double dt_lb) {

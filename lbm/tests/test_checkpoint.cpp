@@ -34,17 +34,7 @@ using lbm::test::rank;
 using lbm::test::ranks;
 std::string dir() { return "checkpoint_np" + std::to_string(ranks()) + "/"; }
 
-// The lattice cut into one slab per rank along `axis`; the first ranks get the remainder.
-LocalGrid split(const Int3& global, int axis) {
-  LocalGrid g;
-  g.comm = MPI_COMM_WORLD;
-  g.global = global;
-  g.size = global;
-  const int base = global[axis] / ranks(), rest = global[axis] % ranks();
-  g.size[axis] = base + (rank() < rest ? 1 : 0);
-  g.offset[axis] = rank() * base + std::min(rank(), rest);
-  return g;
-}
+using lbm::test::split;
 
 double pattern(int i, const LocalGrid& g, int x, int y, int z) {
   const long cell = (g.offset[0] + x) + g.global[0] * ((g.offset[1] + y) + g.global[1] * (g.offset[2] + z));

@@ -31,17 +31,7 @@ const Int3 kGlobal{7, 5, 3};
 using lbm::test::rank;
 using lbm::test::ranks;
 
-// The lattice cut into one slab per rank along `axis`; the first ranks get the remainder.
-LocalGrid split(const Int3& global, int axis) {
-  LocalGrid g;
-  g.comm = MPI_COMM_WORLD;
-  g.global = global;
-  g.size = global;
-  const int base = global[axis] / ranks(), rest = global[axis] % ranks();
-  g.size[axis] = base + (rank() < rest ? 1 : 0);
-  g.offset[axis] = rank() * base + std::min(rank(), rest);
-  return g;
-}
+using lbm::test::split;
 
 long global_index(const LocalGrid& g, int x, int y, int z) {
   return (g.offset[0] + x) + kGlobal[0] * ((g.offset[1] + y) + kGlobal[1] * (g.offset[2] + z));

@@ -2,9 +2,11 @@
 // Helpers shared by the tests: the message of an expected lbm::Error, and this rank / the rank count.
 #include <mpi.h>
 
+#include <algorithm>
 #include <string>
 
 #include "lbm/error.h"
+#include "lbm/grid.h"
 
 namespace lbm::test {
 
@@ -29,6 +31,18 @@ inline int ranks(MPI_Comm comm = MPI_COMM_WORLD) {
   int n = 1;
   MPI_Comm_size(comm, &n);
   return n;
+}
+
+// The lattice cut into one slab per rank of MPI_COMM_WORLD along `axis`; the first ranks get the remainder.
+inline LocalGrid split(const Int3& global, int axis) {
+  LocalGrid g;
+  g.comm = MPI_COMM_WORLD;
+  g.global = global;
+  g.size = global;
+  const int base = global[axis] / ranks(), rest = global[axis] % ranks();
+  g.size[axis] = base + (rank() < rest ? 1 : 0);
+  g.offset[axis] = rank() * base + std::min(rank(), rest);
+  return g;
 }
 
 }  // namespace lbm::test
