@@ -25,6 +25,8 @@
 #include <string>
 #include <vector>
 
+#include <mpi.h>
+
 #include "lbm/hdf5_output.h"
 #include "lbm/particles.h"
 #include "lbm/solver.h"
@@ -87,6 +89,23 @@ struct FixLbmCouple::Impl {
   bigint last_coupled = -1;                       // DEM step of the last fluid update
   bool init_done = false;
   std::array<double, 3> gravity{};                // from fix gravity [m/s^2], for the buoyancy
+
+  // Wall-time accumulators of one run [s] (setup() to post_run()), per rank: two MPI_Wtime calls (~30 ns each)
+  // around each part of an LBM step and around the held-force loop of a DEM step, nothing per cell or per atom.
+  // The PSM force sums run inside the sweep (collision_psm.h) and are part of `step`, as the solver's own
+  // stability check every `diagnostics` steps; scripts/bench-couple separates the PSM share by a run with no
+  // particle in the fix group.
+  struct Timers {
+    double run_start = 0;
+    double gather = 0;   // atoms -> lbm::Particle list (fix)
+    double step = 0;     // lbm::Solver::step: mapping + sweep (with the PSM solid cells) + halo + boundaries
+    double map0 = 0;     // ParticleCoupling::map_seconds() at the start of the run: the mapping is step's share
+    double deposit = 0;  // forces to SI on owned and ghost atoms, zeroing of the per-atom array
+    double reverse = 0;  // reverse_comm_fix: ghost deposits summed to their owners
+    double output = 0;   // fluid output and the fix's diagnostics
+    double held = 0;     // add_held_forces every DEM step
+    long long steps0 = 0;
+  } timers;
 };
 
 /* ---------------------------------------------------------------------- */
@@ -229,6 +248,10 @@ void FixLbmCouple::setup(int /*vflag*/)
     for (long long s = 0; s < impl_->config.init_steps; s++) lbm_step_guarded();
     update_diagnostics(true);
   }
+  impl_->timers = Impl::Timers();
+  impl_->timers.run_start = MPI_Wtime();
+  impl_->timers.map0 = impl_->psm->map_seconds();
+  impl_->timers.steps0 = impl_->solver->time();
   post_force(0);
 }
 
@@ -314,6 +337,7 @@ void FixLbmCouple::create_fluid()
 // included: the library does no wrapping), in lattice units. mode one-way: obstacles without velocity.
 void FixLbmCouple::gather_particles()
 {
+  const double t0 = MPI_Wtime();
   const lbm::Units &u = *impl_->units;
   const lbm::LocalGrid &g = impl_->solver->grid();
   std::vector<lbm::Particle> &ps = impl_->psm->particles();
@@ -341,6 +365,7 @@ void FixLbmCouple::gather_particles()
     ps.push_back(p);
     impl_->atom_of.push_back(i);
   }
+  impl_->timers.gather += MPI_Wtime() - t0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -349,6 +374,7 @@ void FixLbmCouple::gather_particles()
 // before the run stops, so nothing is lost.
 void FixLbmCouple::lbm_step_guarded()
 {
+  const double t0 = MPI_Wtime();
   try {
     impl_->solver->step();
   } catch (const lbm::InstabilityError &e) {
@@ -361,12 +387,15 @@ void FixLbmCouple::lbm_step_guarded()
   } catch (const lbm::Error &e) {
     fail(FLERR, e.what());
   }
+  const double t1 = MPI_Wtime();
+  impl_->timers.step += t1 - t0;
   const long t = impl_->solver->time();
   impl_->lbm_steps = t;
   const int every = impl_->config.output_every;
   if (impl_->writer && every > 0 && t % every == 0) write_fluid();
   const int diag = impl_->config.diagnostics_every;
   if (diag > 0 && t % diag == 0) update_diagnostics(false);
+  impl_->timers.output += MPI_Wtime() - t1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -489,7 +518,64 @@ void FixLbmCouple::post_force(int /*vflag*/)
     impl_->last_coupled = step;
     couple();
   }
+  const double t0 = MPI_Wtime();
   add_held_forces();
+  impl_->timers.held += MPI_Wtime() - t0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixLbmCouple::post_run()
+{
+  if (impl_->solver) print_timing();
+}
+
+/* ---------------------------------------------------------------------- */
+
+// The run's wall time split by part, on rank 0: the average over ranks of each part (and the slowest rank's),
+// LIGGGHTS = the rest of the wall time (pair forces, integration, neighbour lists, its communication, thermo,
+// dumps; and any wait of a fast rank for a slow one at LIGGGHTS' own communication). Collective.
+void FixLbmCouple::print_timing()
+{
+  const Impl::Timers &t = impl_->timers;
+  const double wall = MPI_Wtime() - t.run_start;
+  const double map = impl_->psm->map_seconds() - t.map0;
+  const double parts[] = {t.gather, map, t.step - map, t.deposit, t.reverse, t.output, t.held,
+                          static_cast<double>(impl_->psm->covered_cells())};
+  const int np = sizeof(parts) / sizeof(parts[0]);
+  double sum[np], max[np];
+  MPI_Reduce(parts, sum, np, MPI_DOUBLE, MPI_SUM, 0, world);
+  MPI_Reduce(parts, max, np, MPI_DOUBLE, MPI_MAX, 0, world);
+  double wall_max = 0;
+  MPI_Reduce(&wall, &wall_max, 1, MPI_DOUBLE, MPI_MAX, 0, world);
+  if (comm->me != 0) return;
+  const int nranks = comm->nprocs;
+  const long long steps = impl_->solver->time() - t.steps0;
+  const lc::Int3 &c = impl_->lattice.cells;
+  const double cells = static_cast<double>(c[0]) * c[1] * c[2];
+  double fix_total = 0;
+  for (int k = 0; k < np - 1; k++) fix_total += sum[k] / nranks;
+  static const char *const kName[] = {"gather particles", "map solid fractions", "fluid sweep + PSM cells",
+                                      "deposit forces", "reverse comm", "output, diagnostics", "held forces"};
+  char line[200];
+  std::string text = "fix lbm_couple timing (" + std::string(id) + "), average over ranks [s] (slowest rank):\n";
+  for (int k = 0; k < np - 1; k++) {
+    snprintf(line, sizeof(line), "  %-24s %10.4f (%10.4f)  %5.1f %%\n", kName[k], sum[k] / nranks, max[k],
+             wall_max > 0 ? 100 * sum[k] / nranks / wall_max : 0.0);
+    text += line;
+  }
+  snprintf(line, sizeof(line), "  %-24s %10.4f              %5.1f %%\n", "LIGGGHTS (the rest)", wall_max - fix_total,
+           wall_max > 0 ? 100 * (wall_max - fix_total) / wall_max : 0.0);
+  text += line;
+  snprintf(line, sizeof(line),
+           "lbm_couple_timing: ranks %d steps %lld cells %.0f covered %.0f wall %.4f s fluid_MLUPS %.3f "
+           "map %.4f sweep %.4f comm %.4f coupling %.4f liggghts %.4f\n",
+           nranks, steps, cells, sum[np - 1], wall_max, wall_max > 0 ? cells * steps / wall_max * 1e-6 : 0.0,
+           sum[1] / nranks, sum[2] / nranks, sum[4] / nranks,
+           (sum[0] + sum[1] + sum[3] + sum[4] + sum[6]) / nranks, wall_max - fix_total);
+  text += line;
+  if (screen) fputs(text.c_str(), screen);
+  if (logfile) fputs(text.c_str(), logfile);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -498,9 +584,11 @@ void FixLbmCouple::post_force(int /*vflag*/)
 // and ghost atoms, ghost deposits summed to the owners.
 void FixLbmCouple::couple()
 {
+  double t0 = MPI_Wtime();
   const int nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; i++)
     for (int k = 0; k < kPerAtom; k++) hydro_[i][k] = 0.0;
+  impl_->timers.deposit += MPI_Wtime() - t0;
   gather_particles();
   const size_t np = impl_->atom_of.size();
   impl_->sum_ft.assign(6 * np, 0.0);
@@ -510,6 +598,7 @@ void FixLbmCouple::couple()
     const double *ft = impl_->psm->force_torque();
     for (size_t k = 0; k < 6 * np; k++) impl_->sum_ft[k] += ft[k];
   }
+  t0 = MPI_Wtime();
   const lbm::Units &u = *impl_->units;
   for (size_t p = 0; p < np; p++) {
     double *h = hydro_[impl_->atom_of[p]];
@@ -518,7 +607,10 @@ void FixLbmCouple::couple()
       h[3 + k] += u.torque_to_si(impl_->sum_ft[6 * p + 3 + k] / n);
     }
   }
+  const double t1 = MPI_Wtime();
+  impl_->timers.deposit += t1 - t0;
   comm->reverse_comm_fix(this);
+  impl_->timers.reverse += MPI_Wtime() - t1;
 }
 
 /* ---------------------------------------------------------------------- */

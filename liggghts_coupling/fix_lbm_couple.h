@@ -26,6 +26,7 @@ class FixLbmCouple : public Fix {
   void init() override;
   void setup(int) override;
   void post_force(int) override;
+  void post_run() override;
   double compute_vector(int) override;
   double extend_cut_ghost() override;
 
@@ -54,6 +55,7 @@ class FixLbmCouple : public Fix {
   void check_host_state();
   void read_decomposition();
   void print_summary();
+  void print_timing();
   double ghost_cut_needed();
   void fail(const char *file, int line, const char *message);
 };

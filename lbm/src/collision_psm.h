@@ -55,26 +55,28 @@ struct Psm {
   }
 
   void solid_cell(Block& f, const Block& f0, int j, const CellCoverage& cc) const {
-    double rho = 0, u[3] = {0, 0, 0};
-    for (int i = 0; i < Q; ++i) {
+    double rho = 0, j0[3] = {0, 0, 0};
+    LBM_UNROLL for (int i = 0; i < Q; ++i) {
       rho += f0[i][j];
-      u[0] += cx[i] * f0[i][j];
-      u[1] += cy[i] * f0[i][j];
-      u[2] += cz[i] * f0[i][j];
+      j0[0] += cx[i] * f0[i][j];
+      j0[1] += cy[i] * f0[i][j];
+      j0[2] += cz[i] * f0[i][j];
     }
+    double u[3] = {j0[0], j0[1], j0[2]};
     if constexpr (Force::enabled) {  // the fluid velocity with the Guo half-force shift, as the fluid operator's
       u[0] += 0.5 * fluid.force.fx;
       u[1] += 0.5 * fluid.force.fy;
       u[2] += 0.5 * fluid.force.fz;
     }
     for (double& c : u) c /= rho;
-    double feq_u[Q], out[Q];
+    const double usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    double out[Q];
     double Btot = 0;
     for (int m = 0; m < cc.count; ++m) Btot += cc.B[m];
-    for (int i = 0; i < Q; ++i) {
-      feq_u[i] = feq(i, rho, u);
-      out[i] = f0[i][j] + (1.0 - Btot) * (f[i][j] - f0[i][j]);  // (1 - B) Omega^f, thesis eq 3-57
-    }
+    LBM_UNROLL for (int i = 0; i < Q; ++i) out[i] = f0[i][j] + (1.0 - Btot) * (f[i][j] - f0[i][j]);  // eq 3-57
+    [[maybe_unused]] double feq_u[Q];  // superposition only
+    if constexpr (Op == PsmSolidOperator::Superposition)
+      LBM_UNROLL for (int i = 0; i < Q; ++i) feq_u[i] = feq(i, rho, u);
     double* ft = pc->force_torque();
     for (int m = 0; m < cc.count; ++m) {
       const Particle& p = pc->particles()[cc.particle[m]];
@@ -85,16 +87,31 @@ struct Psm {
                             p.v[2] + p.omega[0] * r[1] - p.omega[1] * r[0]};
       const double B = cc.B[m];
       double mom[3] = {0, 0, 0};
-      for (int i = 0; i < Q; ++i) {
-        double os;
-        if constexpr (Op == PsmSolidOperator::Noble)  // Noble & Torczynski 1998: bounce-back of the non-eq. part
-          os = f0[inv[i]][j] - f0[i][j] + feq(i, rho, us) - feq_u[inv[i]];
-        else  // superposition (Holdych 2003; Owen et al. 2011): equilibrium at u_s plus BGK-relaxed non-eq. part
-          os = feq(i, rho, us) - f0[i][j] + (1.0 - omega) * (f0[i][j] - feq_u[i]);
-        out[i] += B * os;
-        mom[0] += cx[i] * os;
-        mom[1] += cy[i] * os;
-        mom[2] += cz[i] * os;
+      if constexpr (Op == PsmSolidOperator::Noble) {
+        // Noble & Torczynski 1998: Omega^s_i = f_inv(i) - f_i + feq_i(rho, u_s) - feq_inv(i)(rho, u), taken a pair
+        // (i, inv(i)) at a time (c_inv = -c_i, same weight): with d = f_inv(i) - f_i,
+        //   Omega^s_i = d + w_i rho (a + b),  Omega^s_inv(i) = -d + w_i rho (b - a),
+        //   a = 3 c_i.(u_s + u),  b = 4.5 ((c_i.u_s)^2 - (c_i.u)^2) - 1.5 (u_s^2 - u^2).
+        // Its momentum in closed form, from the moments of the equilibria: sum_i c_i Omega^s_i = rho (u_s + u) - 2 j0.
+        const double b0 = -1.5 * (us[0] * us[0] + us[1] * us[1] + us[2] * us[2] - usq);
+        out[0] += B * w[0] * rho * b0;
+        LBM_UNROLL for (int i = 1; i < Q; i += 2) {
+          const double cs = cx[i] * us[0] + cy[i] * us[1] + cz[i] * us[2];
+          const double cf = cx[i] * u[0] + cy[i] * u[1] + cz[i] * u[2];
+          const double a = 3.0 * (cs + cf), b = 4.5 * (cs * cs - cf * cf) + b0;
+          const double d = f0[i + 1][j] - f0[i][j];  // inv(i) = i + 1 (d3q19.h asserts the pairing)
+          out[i] += B * (d + w[i] * rho * (a + b));
+          out[i + 1] += B * (-d + w[i] * rho * (b - a));
+        }
+        for (int k = 0; k < 3; ++k) mom[k] = rho * (us[k] + u[k]) - 2.0 * j0[k];
+      } else {  // superposition (Holdych 2003; Owen et al. 2011): equilibrium at u_s plus BGK-relaxed non-eq. part
+        LBM_UNROLL for (int i = 0; i < Q; ++i) {
+          const double os = feq(i, rho, us) - f0[i][j] + (1.0 - omega) * (f0[i][j] - feq_u[i]);
+          out[i] += B * os;
+          mom[0] += cx[i] * os;
+          mom[1] += cy[i] * os;
+          mom[2] += cz[i] * os;
+        }
       }
       double* fp = ft + 6 * cc.particle[m];
       const double F[3] = {-B * mom[0], -B * mom[1], -B * mom[2]};  // thesis eq 3-60, sign: force on the particle
@@ -105,7 +122,7 @@ struct Psm {
       fp[4] += r[2] * F[0] - r[0] * F[2];
       fp[5] += r[0] * F[1] - r[1] * F[0];
     }
-    for (int i = 0; i < Q; ++i) f[i][j] = out[i];
+    LBM_UNROLL for (int i = 0; i < Q; ++i) f[i][j] = out[i];
   }
 };
 

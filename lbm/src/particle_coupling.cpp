@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <mpi.h>
+
 #include "lbm/error.h"
 #include "lbm/particles.h"
 
@@ -14,6 +16,7 @@ ParticleCoupling::ParticleCoupling(const PsmOptions& options) : options_(options
 }
 
 void ParticleCoupling::map(const LocalGrid& grid, double tau) {
+  const double t0 = MPI_Wtime();
   const std::size_t padded = grid.padded_cells();
   if (mapped_cells_ != padded) {
     slot_.assign(padded, -1);
@@ -80,6 +83,7 @@ void ParticleCoupling::map(const LocalGrid& grid, double tau) {
                          : eps * t / ((1.0 - eps) + t);          // B2 = eps (tau - 1/2) / ((1 - eps) + (tau - 1/2))
     for (int m = 0; m < cc.count; ++m) cc.B[m] = B * cc.eps[m] / eps;  // the eps[m] now sum to eps
   }
+  map_seconds_ += MPI_Wtime() - t0;
 }
 
 std::vector<double> ParticleCoupling::solid_fraction(const LocalGrid& grid) const {

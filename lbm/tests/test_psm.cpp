@@ -1,6 +1,7 @@
 // Partially saturated cells in the library (lbm/particles.h), without LIGGGHTS. The physics against analytic
 // references is tested end-to-end through fix lbm_couple (liggghts_coupling/tests/run_physics.py); here:
 //  - the solid fractions of a sphere sum to its volume (sampling error of 8^3 points per cut cell: < 0.3 %);
+//  - cell_solid_fraction (its compile-time n = 8 count included) equals testing all n^3 points, exactly;
 //  - every variant (solid operator x weighting) conserves fluid mass, and the momentum it puts into the fluid is
 //    exactly minus the force it reports (round-off: 1e-12 relative over 100 steps);
 //  - a sphere moving along x centred in a cell feels no force across the motion (mirror symmetry, 1e-12);
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "lbm/particles.h"
 #include "scene.h"
@@ -26,6 +28,47 @@ TEST(Psm, SolidFractionsSumToSphereVolume) {
   MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   const double exact = 4.0 / 3.0 * M_PI * 125.0;
   EXPECT_NEAR(v / exact, 1.0, 3e-3) << "volume fraction sum " << v << " vs sphere volume " << exact;
+}
+
+// The n^3-point test that cell_solid_fraction must reproduce exactly, also with its compile-time n = 8 count.
+double sampled_fraction(const std::array<double, 3>& c, const std::array<double, 3>& x, double r, int n) {
+  const double h = 1.0 / n;
+  int inside = 0;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const double dz = c[2] - 0.5 + (k + 0.5) * h - x[2];
+        const double dy = c[1] - 0.5 + (j + 0.5) * h - x[1];
+        const double dx = c[0] - 0.5 + (i + 0.5) * h - x[0];
+        inside += dx * dx + (dy * dy + dz * dz) < r * r;
+      }
+  return static_cast<double>(inside) / (n * n * n);
+}
+
+TEST(Psm, SampledCountEqualsFullSampling) {
+  std::mt19937 gen(12345);
+  std::uniform_real_distribution<double> pos(-0.5, 0.5), rad(0.3, 6.0);
+  int cut = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const int n = 1 + trial % 12;
+    const double r = rad(gen);
+    // Cells near the surface; every 4th trial with sub-cell points on the sphere (x half a sub-cell off the
+    // sub-cell grid and r a multiple of h: then e.g. the point at dx = r, dy = dz = 0 is on it).
+    const std::array<double, 3> x{pos(gen), pos(gen), pos(gen)};
+    std::array<double, 3> c{std::round(x[0] + r * 0.6 + pos(gen)) + 0.5, std::round(x[1] + r * 0.8) + 0.5,
+                            std::round(x[2] + pos(gen)) + 0.5};
+    double rr = r;
+    std::array<double, 3> xx = x;
+    if (trial % 4 == 0) {
+      rr = std::max(1.0, std::round(r * n)) / n;
+      for (double& v : xx) v = (std::round(v * n) + 0.5) / n;
+    }
+    const double fast = cell_solid_fraction(c, xx, rr, n), full = sampled_fraction(c, xx, rr, n);
+    if (full > 0 && full < 1) ++cut;
+    ASSERT_EQ(fast, full) << "n " << n << " r " << rr << " x " << xx[0] << " " << xx[1] << " " << xx[2]
+                          << " cell " << c[0] << " " << c[1] << " " << c[2];
+  }
+  EXPECT_GT(cut, 5000) << "too few cut cells: the comparison tests little";
 }
 
 TEST(Psm, OverlappingParticlesNeverExceedOne) {

@@ -83,6 +83,9 @@ class ParticleCoupling {
   const std::int32_t* slots() const { return slot_.data(); }
   const CellCoverage* coverage() const { return cover_.data(); }
   double* force_torque() { return ft_.data(); }  // 6 per particle: fx fy fz tx ty tz
+  // Wall time spent in map() since construction [s] and the cells covered at the last mapping, for profiling.
+  double map_seconds() const { return map_seconds_; }
+  std::size_t covered_cells() const { return cover_.size(); }
 
  private:
   PsmOptions options_;
@@ -91,6 +94,7 @@ class ParticleCoupling {
   std::vector<CellCoverage> cover_;
   std::vector<double> ft_;
   std::size_t mapped_cells_ = 0;  // padded size of the grid slot_ was built for
+  double map_seconds_ = 0;
 };
 
 // Volume fraction of the cube [c - 1/2, c + 1/2]^3 (a lattice cell, centre c) inside the sphere (x, r), by
