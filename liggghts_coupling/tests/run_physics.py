@@ -343,8 +343,8 @@ def settling_sphere_d12_np2(ctx):
 
 @case
 def settling_sphere_d16_np2(ctx):
-    # d = 16 cells, 64^3 box, 7200 steps (6.9 e-folding times), the 5 %; about a minute on 2 cores: ctest
-    # label "long".
+    # d = 16 cells, 64^3 box, 7200 steps (6.9 e-folding times), the 5 %; 1-2 minutes on 2 cores:
+    # ctest label "long".
     U, U_ref = settling_sphere(ctx, 16, 7200)
     report("terminal velocity Schiller-Naumann + Hasimoto (d 16)", U_ref, U, 0.05)
 
