@@ -258,9 +258,9 @@ def mode_none_matches_liggghts(ctx):
 
 
 class Context:
-    def __init__(self, argv):
+    def __init__(self, argv, usage):
         if "--" not in argv:
-            sys.exit(__doc__)
+            sys.exit(usage)
         sep = argv.index("--")
         args, self.mpirun = argv[:sep], argv[sep + 1:]
         self.liggghts = None
@@ -273,15 +273,16 @@ class Context:
         self.workdir = os.path.join(os.path.abspath(workdir), self.case)
 
 
-def main():
+def run_cases(cases, usage):
+    """The command line shared by the coupling's test scripts: `list`, or CASE EXE WORKDIR -- MPIRUN..."""
     if sys.argv[1:] == ["list"]:
-        print("\n".join(CASES))
+        print("\n".join(cases))
         return 0
-    ctx = Context(sys.argv[1:])
-    if ctx.case not in CASES:
-        sys.exit("unknown case %s; cases: %s" % (ctx.case, " ".join(CASES)))
+    ctx = Context(sys.argv[1:], usage)
+    if ctx.case not in cases:
+        sys.exit("unknown case %s; cases: %s" % (ctx.case, " ".join(cases)))
     try:
-        CASES[ctx.case](ctx)
+        cases[ctx.case](ctx)
     except Failure as f:
         print("FAIL %s: %s" % (ctx.case, f))
         return 1
@@ -290,4 +291,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run_cases(CASES, __doc__))

@@ -14,7 +14,7 @@ import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from run_e2e import Failure, Run, check  # noqa: E402
+from run_e2e import Failure, Run, check, run_cases  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 MU = 1e-3  # dynamic viscosity rho nu [Pa s]
@@ -348,32 +348,6 @@ def settling_sphere_d16_np2(ctx):
     U, U_ref = settling_sphere(ctx, 16, 7200)
     report("terminal velocity Schiller-Naumann + Hasimoto (d 16)", U_ref, U, 0.05)
 
-class Context:
-    def __init__(self, argv):
-        if "--" not in argv:
-            sys.exit(__doc__)
-        sep = argv.index("--")
-        args, self.mpirun = argv[:sep], argv[sep + 1:]
-        self.case, self.exe, workdir = args
-        self.exe = os.path.abspath(self.exe)
-        self.workdir = os.path.join(os.path.abspath(workdir), self.case)
-
-
-def main():
-    if sys.argv[1:] == ["list"]:
-        print("\n".join(CASES))
-        return 0
-    ctx = Context(sys.argv[1:])
-    if ctx.case not in CASES:
-        sys.exit("unknown case %s; cases: %s" % (ctx.case, " ".join(CASES)))
-    try:
-        CASES[ctx.case](ctx)
-    except Failure as f:
-        print("FAIL %s: %s" % (ctx.case, f))
-        return 1
-    print("PASS %s" % ctx.case)
-    return 0
-
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run_cases(CASES, __doc__))
