@@ -1,5 +1,6 @@
 #include "boundary_links.h"
 
+#include "cell_moments.h"
 #include "lbm/d3q19.h"
 #include "lbm/error.h"
 
@@ -14,18 +15,12 @@ double pressure_source(int i, double rho, const std::array<double, 3>& u) {
   const double usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
   return 2.0 * w[i] * rho * (1.0 + 4.5 * cu * cu - 1.5 * usq);
 }
-// Velocity of cell k in the swapped AA state (after an even sweep): slot m holds f*_inv(m), so the momentum is
-// -sum_m c_m slot_m.
+// Velocity of cell k in the swapped AA state (after an even sweep).
 std::array<double, 3> swapped_velocity(const double* f, std::size_t s, std::size_t k) {
-  double rho = 0, jx = 0, jy = 0, jz = 0;
-  for (int m = 0; m < Q; ++m) {
-    const double v = f[m * s + k];
-    rho += v;
-    jx -= cx[m] * v;
-    jy -= cy[m] * v;
-    jz -= cz[m] * v;
-  }
-  return {jx / rho, jy / rho, jz / rho};
+  double rho;
+  std::array<double, 3> j;
+  cell_moments(f, s, k, -1.0, rho, j);
+  return {j[0] / rho, j[1] / rho, j[2] / rho};
 }
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "boundary_links.h"
+#include "cell_moments.h"
 #include "halo_exchange.h"
 #include "lbm/d3q19.h"
 #include "make_sweeps.h"
@@ -179,21 +180,13 @@ void Solver::restore(long time) {
 }
 
 void Solver::moments(int x, int y, int z, double& rho, std::array<double, 3>& u) const {
-  const std::size_t k = grid_.index(x, y, z), s = grid_.stride();
   // Natural state: slot i holds f_i. Swapped state (after an even sweep): slot i holds f*_inv(i), whose
   // momentum is that of f plus the force F; both give rho u = sum f c + F/2.
-  const double sign = parity() == 0 ? 1.0 : -1.0;
-  const double shift = parity() == 0 ? 0.5 : -0.5;
-  rho = 0;
-  double j[3] = {0, 0, 0};
-  for (int i = 0; i < Q; ++i) {
-    const double v = f_[i * s + k];
-    rho += v;
-    j[0] += cx[i] * v;
-    j[1] += cy[i] * v;
-    j[2] += cz[i] * v;
-  }
-  for (int a = 0; a < 3; ++a) u[a] = (sign * j[a] + shift * cfg_.body_force[a]) / rho;
+  const bool natural = parity() == 0;
+  std::array<double, 3> j;
+  cell_moments(f_.data(), grid_.stride(), grid_.index(x, y, z), natural ? 1.0 : -1.0, rho, j);
+  const double shift = natural ? 0.5 : -0.5;
+  for (int a = 0; a < 3; ++a) u[a] = (j[a] + shift * cfg_.body_force[a]) / rho;
 }
 
 void Solver::macroscopic(std::vector<double>& rho, std::vector<double>& u) const {
