@@ -1,5 +1,5 @@
-"""Drag references for single particles, shared by the validation cases (sphere_drag, sphere_terminal,
-grain_settling) and the physics tests of the coupling (liggghts_coupling/tests/run_physics.py).
+"""Drag references for single particles and pairs, shared by the validation cases (sphere_drag, two_spheres,
+sphere_terminal, grain_settling) and the physics tests of the coupling (liggghts_coupling/tests/run_physics.py).
 
   schiller_naumann(re)     Schiller & Naumann 1933 (VDI Z. 77, 318): c_D = 24/Re (1 + 0.15 Re^0.687), a few per
                            cent from the standard drag curve for Re < 800 (Clift, Grace & Weber 1978, "Bubbles,
@@ -17,6 +17,14 @@ grain_settling) and the physics tests of the coupling (liggghts_coupling/tests/r
                            c_D = 24/Re (1 + A Re^B) + C / (1 + D/Re) with A, B, C, D polynomials of psi (their eq. 10;
                            their data scatter ~10-20 % about it at psi ~ 0.7).
   terminal_velocity(...)   the U at which a drag law balances a given force (bisection; the drag grows with U).
+  stimson_jeffery(s_over_a)  drag on each of two equal spheres (radius a, centres s apart) moving with the same
+                           velocity along their line of centres in Stokes flow, over the isolated sphere's
+                           6 pi mu a U: the exact bispherical-coordinate series of Stimson & Jeffery 1926 (Proc. R.
+                           Soc. A 111, 110), as given by Happel & Brenner 1965 ("Low Reynolds number
+                           hydrodynamics", ch. 6); 0.645 at contact, 1 - 3a/(2s) + 9a^2/(4s^2) ... far apart (the
+                           reflection series, e.g. Jeffrey & Onishi 1984, J. Fluid Mech. 139, 261: X^A_11 + X^A_12).
+  HASIMOTO_MOBILITY        the O(a/L) term of a sphere's mobility in a simple cubic array of period L:
+                           U = F / (6 pi mu a) - 2.8373 F / (6 pi mu L) (Hasimoto 1959: 1.7601 (4 pi / 3)^(1/3)).
 """
 import math
 
@@ -53,6 +61,23 @@ def periodic_array_drag(u, d, nu, rho, phi):
     K(phi) on its Stokes part, 3 pi mu d u (K + 0.15 Re^0.687) (a Stokes correction: it holds while the cell of the
     array lies inside the Oseen length nu/u, Re L/d < 1)."""
     return 3 * math.pi * rho * nu * d * u * (hasimoto_k(phi) + 0.15 * (u * d / nu) ** 0.687)
+
+
+def stimson_jeffery(s_over_a):
+    alpha = math.acosh(s_over_a / 2.0)  # the spheres are the bispherical surfaces xi = +-alpha
+    total, n = 0.0, 1
+    while (2 * n + 1) * alpha < 700:  # the terms fall as exp(-2 n alpha); near contact (alpha -> 0) slowly
+        num = 4 * math.sinh((n + 0.5) * alpha) ** 2 - (2 * n + 1) ** 2 * math.sinh(alpha) ** 2
+        den = 2 * math.sinh((2 * n + 1) * alpha) + (2 * n + 1) * math.sinh(2 * alpha)
+        term = n * (n + 1) / ((2 * n - 1) * (2 * n + 3)) * (1 - num / den)
+        total += term
+        if abs(term) < 1e-16 * abs(total):
+            break
+        n += 1
+    return 4.0 / 3.0 * math.sinh(alpha) * total
+
+
+HASIMOTO_MOBILITY = 1.7601 * (4 * math.pi / 3) ** (1 / 3)
 
 
 def terminal_velocity(force, drag_of, u_hi):

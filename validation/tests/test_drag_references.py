@@ -49,3 +49,22 @@ def test_haider_levenspiel_sphere_limit_and_shape_trend():
     for re in (1.0, 30.0, 1000.0):
         assert dr.haider_levenspiel(re, 0.67) > dr.haider_levenspiel(re, 0.8) > dr.haider_levenspiel(re, 1.0)
 
+
+
+def test_stimson_jeffery_at_contact_and_far_apart():
+    # At contact each sphere of the pair has 0.645 of the isolated drag (Stimson & Jeffery 1926; Happel & Brenner
+    # 1965, ch. 6); far apart the exact series meets the reflection (Rotne-Prager) mobility along the line of
+    # centres, 1 / (1 + 3a/(2s) - (a/s)^3), whose next correction is O((a/s)^4).
+    assert dr.stimson_jeffery(2.0 + 1e-6) == pytest.approx(0.645, abs=1e-3)
+    for s in (10.0, 20.0, 50.0):
+        assert dr.stimson_jeffery(s) == pytest.approx(1 / (1 + 1.5 / s - 1 / s ** 3), abs=4 / s ** 4)
+    # the interaction weakens monotonically with the separation
+    values = [dr.stimson_jeffery(s) for s in (2.01, 2.5, 3.0, 4.0, 6.0, 10.0)]
+    assert values == sorted(values)
+
+
+def test_hasimoto_mobility_term():
+    # 1/K = 1 - 1.7601 phi^(1/3) + ..., phi = (4 pi/3)(a/L)^3: the mobility term 1.7601 (4 pi/3)^(1/3) a/L
+    a_over_l = 1e-3
+    phi = 4 * math.pi / 3 * a_over_l ** 3
+    assert (1 - 1 / dr.hasimoto_k(phi)) / a_over_l == pytest.approx(dr.HASIMOTO_MOBILITY, rel=1e-3)
