@@ -116,8 +116,9 @@ struct Bgk {
   Les les;
 
   void operator()(Block& f, int n, std::size_t /*k0*/) const {
+    const Force F = force;  // a local copy: the stores into f cannot alias it (else the loops are versioned)
     double rho[kBlock], ux[kBlock], uy[kBlock], uz[kBlock], t[kBlock];
-    block_moments(f, n, force, rho, ux, uy, uz);
+    block_moments(f, n, F, rho, ux, uy, uz);
     block_tau(f, n, tau, les, rho, ux, uy, uz, t);
     LBM_UNROLL for (int i = 0; i < Q; ++i) {
       for (int j = 0; j < n; ++j) {
@@ -128,7 +129,7 @@ struct Bgk {
         double post = f[i][j] + om * (feq - f[i][j]);
         if constexpr (Force::enabled) {
           double even, odd;
-          guo_parts(i, force, ux[j], uy[j], uz[j], even, odd);
+          guo_parts(i, F, ux[j], uy[j], uz[j], even, odd);
           post += (1.0 - 0.5 * om) * (even + odd);
         }
         f[i][j] = post;
@@ -147,8 +148,9 @@ struct Trt {
   Les les;
 
   void operator()(Block& f, int n, std::size_t /*k0*/) const {
+    const Force F = force;  // a local copy, as in Bgk
     double rho[kBlock], ux[kBlock], uy[kBlock], uz[kBlock], t[kBlock], op[kBlock], om[kBlock];
-    block_moments(f, n, force, rho, ux, uy, uz);
+    block_moments(f, n, F, rho, ux, uy, uz);
     block_tau(f, n, tau, les, rho, ux, uy, uz, t);
     for (int j = 0; j < n; ++j) {
       op[j] = 1.0 / t[j];
@@ -160,7 +162,7 @@ struct Trt {
       double post = f[0][j] + op[j] * (feq0 - f[0][j]);
       if constexpr (Force::enabled) {
         double even, odd;
-        guo_parts(0, force, ux[j], uy[j], uz[j], even, odd);
+        guo_parts(0, F, ux[j], uy[j], uz[j], even, odd);
         post += (1.0 - 0.5 * op[j]) * even;
       }
       f[0][j] = post;
@@ -178,7 +180,7 @@ struct Trt {
         double d_odd = om[j] * (feq_odd - f_odd);
         if constexpr (Force::enabled) {
           double even, odd;
-          guo_parts(i, force, ux[j], uy[j], uz[j], even, odd);
+          guo_parts(i, F, ux[j], uy[j], uz[j], even, odd);
           d_even += (1.0 - 0.5 * op[j]) * even;
           d_odd += (1.0 - 0.5 * om[j]) * odd;
         }

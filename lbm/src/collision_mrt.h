@@ -109,7 +109,8 @@ struct Mrt {
     double rho[kBlock], ux[kBlock], uy[kBlock], uz[kBlock], t[kBlock], sp[kBlock], sm[kBlock];
     double g[Q][kBlock];  // f - f_eq
     double a[Q][kBlock];  // per moment: (-s m_neq + (1 - s/2) m_source) / norm
-    block_moments(f, n, force, rho, ux, uy, uz);
+    const Force F = force;  // a local copy, as in Bgk (collision.h)
+    block_moments(f, n, F, rho, ux, uy, uz);
     block_tau(f, n, tau, les, rho, ux, uy, uz, t);
     for (int j = 0; j < n; ++j) {
       sp[j] = 1.0 / t[j];
@@ -122,16 +123,22 @@ struct Mrt {
         g[i][j] = f[i][j] - w[i] * rho[j] * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * usq);
       }
     }
+    [[maybe_unused]] double S[Force::enabled ? Q : 1][kBlock];  // Guo source per direction, once per cell
+    if constexpr (Force::enabled) {
+      LBM_UNROLL for (int i = 0; i < Q; ++i) {
+        for (int j = 0; j < n; ++j) {
+          double even, odd;
+          guo_parts(i, F, ux[j], uy[j], uz[j], even, odd);
+          S[i][j] = even + odd;
+        }
+      }
+    }
     LBM_UNROLL for (int k = 0; k < Q; ++k) {
       for (int j = 0; j < n; ++j) {
         double m = 0, src = 0;
         LBM_UNROLL for (int i = 0; i < Q; ++i) {
           m += M[k][i] * g[i][j];
-          if constexpr (Force::enabled) {
-            double even, odd;
-            guo_parts(i, force, ux[j], uy[j], uz[j], even, odd);
-            src += M[k][i] * (even + odd);
-          }
+          if constexpr (Force::enabled) src += M[k][i] * S[i][j];
         }
         const double s = mrt_rate(k, sp[j], sm[j]);
         a[k][j] = (-s * m + (1.0 - 0.5 * s) * src) / norm[k];
