@@ -14,8 +14,9 @@ References (unbounded flow; the functions in validation/drag_references.py):
   Mikhailov & Freire 2013 (the thesis' reference; it quotes 2.712 at Re 20 and 1.016 at Re 100 from it), recorded
     beside each run (notes: "vs M&F").
 Confinement: the periodic array raises c_D by the blockage; Re 20 and 50 have a width study at d = 8 in --medium
-(H = 4 d ... 8 d; Re 100 at d = 18 in --full), and derived_runs() extrapolates c_D linearly in (d/H)^2 to H -> infinity (pseudo-runs stored in the JSON as
-`derived_runs`, which the summary table and scripts/lbm-plan use).
+(H = 4 d ... 8 d; Re 100's width study at d = 18 in --full), and derived_runs() extrapolates c_D linearly in
+(d/H)^2 to H -> infinity (pseudo-runs stored in the JSON as `derived_runs`, which the summary table and
+scripts/lbm-plan use).
 Sub-cell position (thesis Table 5-3): the same sphere shifted along the stream by 0.1-cell steps.
 PSM variants (fix keywords solid_operator noble|superposition x weighting B1|B2) and collision trt|mrt are single-
 setting variants at Re 20, and so is `method mem` (momentum exchange).
@@ -49,11 +50,13 @@ DERIVED_TITLE = "Box size, sub-cell position and variants"
 ADVICE = ("The box dominates, not the resolution: at Re 20 and d = 8 the periodic array H = 4 d apart adds 9 % "
           "to c_D, 6 d 3 %, 8 d 2 %; extrapolated to H -> infinity (linear in (d/H)^2) the d = 8 sphere is +1.1 % "
           "(Re 20) and -0.2 % (Re 50) from Schiller-Naumann (which itself differs from Mikhailov & Freire by 8 % at "
-          "Re 20); d 8 -> 12 moves c_D by +1-2 %. The thesis was 14-95 % high. Choose d = 8 up to Re ~50 and d >= 12 "
-          "from Re 100 (d = 8, tau 0.512, blew up), and spend cells on the width (H >= 8 d). TRT and MRT agree to "
-          "0.3 % (MRT 2-4x slower); keep the default PSM pair noble/B2 (superposition/B2 -4.7 %; both B1 pairings "
-          "+12-17 %, too solid partial cells at tau 0.56). The sub-cell position is immaterial: 0.04 % spread over "
-          "0-0.5 cells (thesis 2 %).")
+          "Re 20); d 8 -> 12 -> 18 moves c_D by +2.0 / +1.0 % at Re 20, +1.2 / +0.3 % at Re 50, and d 12 -> 18 by "
+          "-1.0 % at Re 100: at the thesis' d = 18 ours is +13.6 / +10.1 / +7.7 % (Re 20 / 50 / 100) in the H = 4 d "
+          "array (box-free at Re 20 / 50, scaled by d = 8's box factor: +4.2 / +1.3 %), the thesis' +38 / +34 / +95 %. "
+          "Choose d = 8 up to Re ~50 and d >= 12 from Re 100 (d = 8, tau 0.512, blew up), and spend cells on the "
+          "width (H >= 8 d). TRT and MRT agree to 0.3 % (MRT 2-4x slower); keep the default PSM pair noble/B2 "
+          "(superposition/B2 -4.7 %; both B1 pairings +12-17 %, too solid partial cells at tau 0.56). The sub-cell "
+          "position is immaterial: 0.04 % spread over 0-0.5 cells (thesis 2 %).")
 
 U = 0.05  # inlet velocity, lattice units (Mach 0.087)
 DEFAULTS = dict(collision="trt", method="psm", operator="noble", weighting="B2", subcells=8)
@@ -70,7 +73,7 @@ PLAN = {
     "quick": [(20, 8, 4)],
     "medium": [(20, 8, 4), (20, 12, 4), (20, 8, 6), (20, 8, 8),
                (50, 8, 4), (50, 12, 4), (50, 8, 6),
-               (100, 12, 4)] +
+               (100, 12, 4), (20, 18, 4), (50, 18, 4), (100, 18, 4)] +
               [(20, 8, 4, v) for v in VARIANTS] + [(20, 8, 6, "mem"), (20, 8, 8, "mem")] +
               [(20, 8, 4, x) for x in (0.1, 0.2, 0.3, 0.4, 0.5)],
     "full": [(re, d, 4) for re in (20, 50, 100) for d in (8, 12, 18, 24, 36) if re < 100 or d >= 12] +
