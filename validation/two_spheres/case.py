@@ -183,26 +183,24 @@ def _rows(work):
         return thermo_rows(f.read(), 8)
 
 
-def _stokes_mobility(run, work):
-    """(U / F at the last output, its drift over the last fifth in %, |F_lead - F_trail| / F) of a Stokes run: U the
-    superficial velocity, F the mean force of the run's spheres plus the push of the fluid's deceleration on each,
-    -rho V dU/dt (the sphere's share of the uniform force that slows the fluid, which a fixed sphere does not
-    feel: Hasimoto's array force includes it)."""
-    p = run["params"]
+def _stokes_mobility(work, spheres, size, d):
+    """(U / F at the last output, its drift over the last fifth in %, |F_lead - F_trail| / F) of a Stokes run with
+    `spheres` spheres of d cells in a box of `size` cells: U the superficial velocity, F the mean force of the
+    spheres plus the push of the fluid's deceleration on each, -rho V dU/dt (the sphere's share of the uniform
+    force that slows the fluid, which a fixed sphere does not feel: Hasimoto's array force includes it)."""
     rows = _rows(work)
-    n = 1 if p["gap_over_d"] == "none" else 2
-    volume_box = run["size"][0] * run["size"][1] * run["size"][2] * 1e-9
-    volume = math.pi * (p["d"] * 1e-3) ** 3 / 6
+    volume_box = size[0] * size[1] * size[2] * 1e-9
+    volume = math.pi * (d * 1e-3) ** 3 / 6
 
     def mobility(i):
         u = rows[i][7] / (1000.0 * volume_box)
         dudt = (rows[i][7] - rows[i - 1][7]) / (1000.0 * volume_box) / ((rows[i][1] - rows[i - 1][1]) * 1e-3)
-        force = (rows[i][5] + rows[i][6]) / n - 1000.0 * volume * dudt
+        force = (rows[i][5] + rows[i][6]) / spheres - 1000.0 * volume * dudt
         return u / force
 
     end = len(rows) - 1
     before = min(range(1, end), key=lambda i: abs(rows[i][0] - 0.8 * rows[end][0]))
-    asym = abs(rows[end][5] - rows[end][6]) / (0.5 * (rows[end][5] + rows[end][6])) if n == 2 else 0.0
+    asym = abs(rows[end][5] - rows[end][6]) / (0.5 * (rows[end][5] + rows[end][6])) if spheres == 2 else 0.0
     return mobility(end), 100 * (mobility(end) / mobility(before) - 1), asym
 
 
@@ -221,7 +219,8 @@ def evaluate(run, work):
 
 def _evaluate_stokes(run, work):
     p, st = run["params"], run["settings"]
-    m, drift, asym = _stokes_mobility(run, work)
+    spheres = 1 if p["gap_over_d"] == "none" else 2
+    m, drift, asym = _stokes_mobility(work, spheres, run["size"], p["d"])
     mu = 1000.0 * float(p["nu"])
     a = p["d"] / 2 * 1e-3
     c = HASIMOTO_MOBILITY / (6 * math.pi * mu * run["size"][0] * 1e-3)
@@ -232,7 +231,7 @@ def _evaluate_stokes(run, work):
                      extra={"U/F drift, last fifth": f"{drift:+.3f} %", "phi": f"{phi:.2e}",
                             "a_h - a": f"{p['d'] / 2 * (k / hasimoto_k(phi) - 1) / 1.54:+.3f} cells "
                                        "(K a ~ K(phi) a_h: 1.54 % drag per % radius)"})]
-    m_single, _, _ = _stokes_mobility(dict(run, params=dict(p, gap_over_d="none")), _single_work(run, work))
+    m_single, _, _ = _stokes_mobility(_single_work(run, work), 1, run["size"], p["d"])
     lam = (m_single + c) / (m + 2 * c)
     s_over_a = 2 * (1 + st["gap_over_d"])
     ref = stimson_jeffery(s_over_a)
