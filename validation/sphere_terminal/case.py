@@ -57,7 +57,7 @@ from sphere_drag.case import acoustic_period  # noqa: E402
 TITLE = "single free sphere sinking, hovering and rising in up-flow, settling in quiescent fluid, Re_t 0.1-100"
 DESCRIPTION = ("One LIGGGHTS sphere (rho_p = 1.5 rho_f) free under gravity, d cells across. Re_t >= 1: up-flow "
                "column, velocity inlet U_in = 0.75 / 1 / 1.25 U_t (sink / hover / rise) 4 d below the start "
-               "(sink: 9 d), outflow 8 d above it (sink, rise: 11 d), periodic sides H apart, the sphere held "
+               "(sink: 9 d), outflow 8 d above it (sink: 11 d, rise: 20 d), periodic sides H apart, the sphere held "
                "while the flow develops, then released; slip = U_in - v_p averaged over whole acoustic periods in "
                "the second half of the free time. Re_t 0.1: settling in a periodic box L = 4 d, the fluid's body "
                "force balancing the weight. TRT, PSM noble/B2, 8^3 sub-cells; the column's fluid starts at U_in "
@@ -78,7 +78,8 @@ ADVICE = ("Two-way coupling gives the terminal velocity: at Re 10 and 50 (d = 8)
           "(H = 4 / 6 / 8 d: -20.6 / -8.3 / -3.3 %) between -3.3 and +3.1 %. At H = 4 d "
           "the periodic array lowers it by 6-9 % (Re >= 10) (the held sphere's drag is 10-12 % up, as in sphere_drag). Sinking "
           "and rising spheres (moving at -0.16 ... +0.34 U_t through the lattice) keep the hover slip to 0.2 % at "
-          "Re 10 and 1.3 % at Re 50 (the rising ones still drift 1-4 % per acoustic period at the end). Re 100 "
+          "Re 10 and 1.3 / 0.8 % (sink / rise) at Re 50; the rising sphere needs a longer column (20 d above the "
+          "start, 24 convective times free: steady to 0.2 % per acoustic period; with 11 d it drifted 1-4 %). Re 100 "
           "needs d >= 12 (hover -5.6 % at H = 4 d). Re 0.1 in the periodic box: +8.4 % (d 8), +4.9 % (d 12), the "
           "PSM radius deficit (hydrodynamic_radius auto removes most of it). Do not use mode one-way for free "
           "particles: its obstacle (u_s = 0) takes the upward momentum of the fluid it sweeps into, a force along "
@@ -90,6 +91,10 @@ ADVICE = ("Two-way coupling gives the terminal velocity: at Re 10 and 50 (d = 8)
 RHO_F, RHO_P = 1000.0, 1500.0
 DX = 1e-3  # m; dt_LB = timestep = 1 ms: a lattice velocity is 1 m/s, a lattice viscosity 1e-3 m^2/s
 HOLD, FREE = 8, 12  # convective times d/U_t held, then free (two-way; steady ~3 after the release)
+# Column below / above the start, in d. The rising sphere goes ~7 d in FREE_RISE convective times: with 11 d above
+# and 12 free it still drifted 1-4 % per acoustic period at the end, with 20 d and 24 free 0.0-0.2 %.
+COLUMN = {"sink": (9, 11), "hover": (4, 8), "rise": (4, 20)}
+FREE_RISE = 24
 FREE_ONE_WAY = 8  # convective times free in one-way runs (steady after ~2: the sphere moves faster, see above)
 REGIMES = {"sink": 0.75, "hover": 1.0, "rise": 1.25}  # U_in / U_t
 U_T = {1: 0.02, 10: 0.05, 50: 0.05, 100: 0.05}  # lattice terminal velocity per Re (Mach 0.087; Re 1: tau 0.98)
@@ -122,10 +127,10 @@ def _column(re, d, width, regime, mode):
     weight = sphere_drag(u_t, d_m, nu_si, RHO_F, schiller_naumann)  # W = the SN drag at U_t
     g = weight / ((RHO_P - RHO_F) * vol)
     u_in = REGIMES[regime] * u_t
-    below, above = (9, 11) if regime == "sink" else (4, 11) if regime == "rise" else (4, 8)
+    below, above = COLUMN[regime]
     h, lz = width * d, (below + above) * d
     hold = int(HOLD * d / u_t) // 10 * 10
-    free = int(FREE * d / u_t)
+    free = int((FREE_RISE if regime == "rise" else FREE) * d / u_t)
     if mode == "one-way":  # sinks / rises at up to ~0.5 U_t (measured): stop before it has travelled ~4 d
         free = int(FREE_ONE_WAY * d / u_t)
     free = free // 10 * 10
