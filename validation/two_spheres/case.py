@@ -78,7 +78,7 @@ ADVICE = ("Stokes: the pair's interaction is resolved at d = 8 down to a one-cel
 
 NU_STOKES, RE_STOKES, VISCOUS_TIMES, BLOCK_STOKES = 0.1, 0.01, 6, 50
 RE_WAKE, CONVECTIVE_TIMES, BLOCK_WAKE, WIDTH_WAKE = 61, 30, 16, 6
-U_WAKE = {8: 0.06, 12: 0.05}  # inlet velocity by d: tau 0.524 at d = 8 (0.05 would be 0.520), 0.530 at d = 12
+U_WAKE = {8: 0.06}  # inlet velocity by d, 0.05 from d = 12 on: tau 0.524 at d = 8 (0.05 would be 0.520), 0.530 at 12
 
 # (series, d, box or width in d, gap l/d or None for the isolated sphere[, method]); the isolated sphere of each
 # (series, d, box, method) comes first: the pair runs of the Stokes series read its log.
@@ -126,7 +126,7 @@ def _run(series, d, box, gap, method="psm"):
         flow = f"periodic cube, the fluid started as a uniform stream {u} (lattice) along x, slowing down"
         boundary, every = "p p p", BLOCK_STOKES
     else:
-        u = U_WAKE[d]
+        u = U_WAKE.get(d, 0.05)
         nu = u * d / RE_WAKE
         lx, ly = 10 * d + s, box * d
         steps = int(CONVECTIVE_TIMES * d / u) // 10 * 10
