@@ -201,25 +201,28 @@ def window_mean(steps, values, start, end):
     return sum(sel) / len(sel)
 
 
+def last_periods_mean(steps, values, period):
+    """(mean, mean before, span): the block averages averaged over as many whole periods as fit in the last fifth
+    of the run, which cancels the acoustic mode's ringing, and over the same span just before (for the drift)."""
+    end = steps[-1]
+    span = max(1, int(0.2 * end / period)) * period
+    return window_mean(steps, values, end - span, end), window_mean(steps, values, end - 2 * span, end - span), span
+
+
 def evaluate(run, work):
     p = run["params"]
     with open(os.path.join(work, "liggghts-lbm.log")) as f:
         rows = thermo_rows(f.read(), 6)  # step, lbm steps, Mach, block-averaged Fx, Fy, Fz
     steps = [r[0] for r in rows]
     fx = [r[3] for r in rows]
-    # The drag averaged over whole periods of the acoustic mode (as many as fit in the last fifth of the run),
-    # which cancels its ringing; the drift compares that with the same number of periods just before.
     period = acoustic_period(run["size"][0])
-    end = steps[-1]
-    span = max(1, int(0.2 * end / period)) * period
-    force = window_mean(steps, fx, end - span, end)
-    before = window_mean(steps, fx, end - 2 * span, end - span)
+    force, before, span = last_periods_mean(steps, fx, period)
     d_m, u = p["d"] * 1e-3, p["u"]  # SI: dx = 1 mm, 1 lattice velocity = 1 m/s
     cd = force / (0.5 * 1000.0 * u * u * math.pi * d_m ** 2 / 4)
     re = p["re"]
     ref = schiller_naumann(re)
     mf = mikhailov_freire(re)
-    tail = [r for r in rows if r[0] > end - span]
+    tail = [r for r in rows if r[0] > steps[-1] - span]
     extra = {"drift": f"{100 * (force / before - 1):+.3f} %",
              "vs M&F": f"{100 * (cd / mf - 1):+.1f} % ({mf:.4g})",
              "|F_y|/F_x": f"{max(abs(r[4]) for r in tail) / abs(force):.1e}",

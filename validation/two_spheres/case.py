@@ -47,7 +47,7 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from drag_references import HASIMOTO_MOBILITY, hasimoto_k, schiller_naumann, stimson_jeffery  # noqa: E402
 from derived_runs import pseudo_run  # noqa: E402
 from liggghts_log import thermo_rows  # noqa: E402
-from sphere_drag.case import acoustic_period, window_mean  # noqa: E402
+from sphere_drag.case import acoustic_period, last_periods_mean  # noqa: E402
 
 TITLE = "two spheres in line: Stokes pair against Stimson & Jeffery, Re 61 drafting (coupled: liggghts-lbm, PSM)"
 DESCRIPTION = ("Two LIGGGHTS spheres held fixed on the stream axis, d cells across, a gap l between their "
@@ -242,14 +242,12 @@ def _evaluate_stokes(run, work):
 
 
 def _wake_forces(work, lx):
+    """(F_lead, F_trail, drift of F_lead in %, max Mach), the forces averaged as in sphere_drag."""
     rows = _rows(work)
     steps = [r[0] for r in rows]
     period = acoustic_period(lx)
-    end = steps[-1]
-    span = max(1, int(0.2 * end / period)) * period
-    lead = window_mean(steps, [r[3] for r in rows], end - span, end)
-    trail = window_mean(steps, [r[4] for r in rows], end - span, end)
-    lead_before = window_mean(steps, [r[3] for r in rows], end - 2 * span, end - span)
+    lead, lead_before, _ = last_periods_mean(steps, [r[3] for r in rows], period)
+    trail, _, _ = last_periods_mean(steps, [r[4] for r in rows], period)
     return lead, trail, 100 * (lead / lead_before - 1), max(r[2] for r in rows)
 
 
