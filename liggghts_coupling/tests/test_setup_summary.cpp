@@ -112,6 +112,22 @@ TEST(SetupSummary, WarnsAboveMachLimit) {
                   "errors grow as Ma^2; use a smaller tau or dt");
 }
 
+// Bounce-back PSM with free particles blows up (docs/validation_findings.md): said in two-way mode, not for the
+// one-way coupling of a fixed bed nor for the other operators.
+TEST(SetupSummary, WarnsOfBounceBackWithFreeParticles) {
+  lc::SetupFacts f = facts();
+  f.config.solid_operator = lc::SolidOperator::bounce_back;
+  const auto w = lc::setup_warnings(f);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].rfind("fix lbm_couple (id lb): solid_operator bounce_back is stable for particles held in place "
+                       "only", 0), 0u);
+  f.config.mode = lc::Mode::one_way;
+  EXPECT_TRUE(lc::setup_warnings(f).empty());
+  f.config.mode = lc::Mode::two_way;
+  f.config.solid_operator = lc::SolidOperator::noble;
+  EXPECT_TRUE(lc::setup_warnings(f).empty());
+}
+
 TEST(SetupSummary, BedLoadAndProfile) {
   lc::SetupFacts f = facts();
   EXPECT_EQ(lc::format_setup_summary(f).find("bed load"), std::string::npos);
