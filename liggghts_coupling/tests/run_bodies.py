@@ -227,22 +227,36 @@ def clump_drag_np2(ctx):
 # along the axes, 4.2 cells is its volume's sphere), all of them slowing it:
 #  - inertia: omega = gamma/2 (1 - 0.0385 Re^3/2), Re = gamma a^2 / nu = 0.42 (Lin, Peery & Schowalter 1970):
 #    1.0 %;
-#  - each wall, h = 15 cells = 3 a away: the shear's torque on the held sphere falls to 0.994 of 4 pi mu a^3 gamma
-#    (Goldman, Cox & Brenner 1967, Couette flow, their table between h/a = 2.35 and 3.76) and the resistance to
-#    rotation grows by 5/16 (a/h)^3 = 1.2 % (rotation about an axis parallel to a wall, the Faxen-type
-#    series as in Leach et al. 2009, Phys. Rev. E 79, 026301): 1.7 % each, 3.4 % for both;
+#  - the walls, h = 15 cells = 3 a away on each side: a free sphere in a linear flow slows by 5/16 (a/h)^3 per
+#    wall = 1.2 % (derived below), 2.3 % for both; the reflections between the two walls sit 2 k h away (k >= 2)
+#    and change that by at most sum_k>=2 k^-3 = 20 %: 2.8 %;
 #  - the periodic images 30 cells apart in x and y: their strain field slows the body by ~5 % in free space, but
 #    between the walls (H = 30 cells) the disturbance of a body on the centre plane has no depth-averaged part and
 #    decays as exp(-pi r / H): 0.3 %;
 #  - the staircase of the turning body: the rate swings by +-0.4 % about its mean (the printed series).
-# Summed 5.1 %: gamma/2 (1 - 5.5 %) <= omega <= gamma/2 (1 + 1 %), above only the images' and staircase's 0.7 %.
+# Summed 4.5 %: gamma/2 (1 - 4.5 %) <= omega <= gamma/2 (1 + 0.4 %), above only by the staircase's swing.
+#
+# The wall term, by the method of reflections to leading order in a/h. A sphere at rest in a linear flow whose
+# velocity vanishes at its centre (the centre plane here) disturbs it, to O(a^3), by the stresslet
+# u'_i = -(5/2) a^3 x_i (x.E.x) / r^5 (E the strain rate, E_xz = gamma/2) and, if it turns at Omega relative to
+# the fluid, by the rotlet a^3 (Omega x x) / r^3. Each is a force dipole; its reflection in a no-slip plane at
+# distance h is Blake's image system of the point force (Blake 1971, Proc. Camb. Phil. Soc. 70, 303) differentiated
+# in the source position. The vorticity of the image flow at the sphere's centre (evaluated symbolically), with
+# Faxen's torque law T = 8 pi mu a^3 (omega/2 - Omega):
+#  - rotlet, axis parallel to the wall: omega = -(5/8) Omega (a/h)^3, so T = -8 pi mu a^3 Omega (1 + 5/16 (a/h)^3):
+#    the far-field rotational resistance used by Leach et al. 2009 (Phys. Rev. E 79, 026301; as implemented in the
+#    optical tweezers toolbox, ilent2/ott +ott/+drag/FaxenSphere.m: 1 / (1 - 5/16 (a/h)^3 + 15/256 (a/h)^6));
+#  - rotlet, axis normal to the wall: 1 + 1/8 (a/h)^3, the leading term of Jeffery's exact series (1915), a check;
+#  - stresslet of the shear: omega = gamma - (5/16) gamma (a/h)^3, so the free sphere (T = 0) turns at
+#    gamma/2 (1 - 5/16 (a/h)^3). (GCB 1967's table of the torque on a held sphere does not apply here: that sphere
+#    sits in the stream gamma h, this body on the plane where the Couette flow is at rest.)
 #
 # The cubic 7-sphere body (template frame), and its rotation rate omega_y in the Couette flow with fix options
 # `shape` (of run_templates too): (gamma, rates by dump step, positions).
 COUETTE_U, COUETTE_A, COUETTE_B = 0.005, 3.5e-4, 2.5e-4
 COUETTE_BODY = [(0, 0, 0, COUETTE_A)] + [tuple(s * COUETTE_B if i == ax else 0 for i in range(3)) + (COUETTE_B,)
                                          for ax in range(3) for s in (-1, 1)]
-COUETTE_BAND = (-0.055, 0.01)  # omega / (gamma/2) - 1
+COUETTE_BAND = (-0.045, 0.004)  # omega / (gamma/2) - 1, derived above
 
 
 def check_couette_rate(name, gamma, rate):
