@@ -144,8 +144,8 @@ coupling_bodies_test(body_buoyancy_np2 2)
 coupling_bodies_test(rod_turns_broadside_np2 2 long)
 
 # Bodies seen as voxel templates (run_templates.py, `shape template`): fixed clump vs its template (forces; sampled
-# and closed form), a template body in Couette flow, np 1/2/4 trajectories of a template body crossing cuts and a
-# periodic face.
+# and closed form), a template body in Couette flow (against gamma/2 and its union's rate), np 1/2/4 trajectories
+# of a template body crossing cuts and a periodic face.
 function(coupling_templates_test case ranks)
   add_test(NAME coupling_templates_${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_templates.py ${case}

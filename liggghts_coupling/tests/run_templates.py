@@ -172,14 +172,29 @@ def template_closed_form_drag_np2(ctx):
     print("raw drag subcells 0 / 8: template %.5f, 45 degrees %.5f" % (t0["fx"] / t8["fx"], o0["fx"] / o8["fx"]))
 
 
-# --- a free template body in Couette flow rotates at half the shear rate -----------------------------------------
+# --- a free template body in Couette flow rotates at half the shear rate, as its union does -------------------
 # run_bodies.couette_rotation_np2 with the body's 7-sphere union as a voxel template: the digitised union has
-# cubic symmetry too, so the same reference (gamma/2) and the same band, derived there (-5.5 % to +1 %).
+# cubic symmetry too, so the same reference (gamma/2) and band, derived there (-4.5 % to +0.4 %). That band is
+# wide (the walls and the inertia, 4.5 % between them, are bounded, not known), so the template is also held to
+# the union's rate in the same flow, where they cancel: what differs is the surface, which the digitisation at
+# 4 voxels per cell (a voxel is solid if its centre is) moves by at most half a voxel's diagonal, sqrt(3)/8 =
+# 0.22 cell, zero on average. That changes
+#  - the body's a^3, on which the walls' and the inertia's slowing (<= 3.9 % together, run_bodies) depend, by at
+#    most 3 x 0.22 / 4.2 cells (its volume's radius) = 16 %: 0.6 % of the rate;
+#  - the staircase's swing (+-0.4 %, run_bodies), which both bodies show at the same orientations, as the
+#    coverage steps over one cell: a surface moved by 0.22 cell shifts it by at most 0.22 of its amplitude, 0.1 %.
+# In a free linear flow the rate is gamma/2 whatever the shape's fine detail (cubic symmetry), so nothing else
+# differs: the template within 0.7 % of the union; a template spinning 3 % too slow is 4x outside.
+TEMPLATE_VS_UNION = 0.007
+
+
 @case
 def template_couette_rotation_np2(ctx):
     kw, _ = write_template(ctx, "cubic", COUETTE_BODY)
     gamma, rates, _ = couette_rates(ctx, kw)
     check_couette_rate("template body rotation rate", gamma, rates[-1])
+    _, union_rates, _ = couette_rates(ctx)
+    report("template body rotation rate vs union", union_rates[-1], rates[-1], TEMPLATE_VS_UNION)
 
 
 # --- np 1, 2 and 4 give the same template-body trajectories --------------------------------------------------------
