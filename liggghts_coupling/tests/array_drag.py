@@ -12,11 +12,18 @@ import math
 # at F / (6 pi mu a) - 2.8373 F / (6 pi mu L) (Hasimoto 1959; 1.7601 phi^1/3 below is 2.8373 a / L for a sphere).
 HASIMOTO_C = 2.8373
 
-# Two touching equal spheres of radius a, moving together in Stokes flow: the drag on each over 6 pi mu a U, along
-# their line of centres (Stimson & Jeffery 1926, Proc. R. Soc. A 111, 110) and across it (Goldman, Cox & Brenner
-# 1966, Chem. Eng. Sci. 21, 1151).
-TOUCHING_PAIR_ALONG = 0.645
-TOUCHING_PAIR_ACROSS = 0.716
+# Two touching equal spheres of radius a translating together as one rigid body (no rotation) in Stokes flow: the
+# drag on each over 6 pi mu a U, along their line of centres and across it. At contact the pair's resistance
+# functions X^A_11 + X^A_12 and Y^A_11 + Y^A_12 keep only the constants of Jeffrey & Onishi's near-field forms
+# (J. Fluid Mech. 139, 261, 1984, eqs. 3.17 and 4.15-4.16; the lubrication terms in 1/xi and ln(1/xi) of the two
+# spheres cancel), with the corrected formulae of Townsend 2018 (arXiv:1802.08226) evaluated at lambda = 1 by its
+# script (Pecnut/stokesian-dynamics, find_resistance_scalars/functions_nearfield.py): A^X_11 = 0.99542,
+# A^X_12 = -0.35015, A^Y_11 = 0.99832, A^Y_12 = -0.27365. Along: 0.6453, Stimson & Jeffery's 0.645 (1926, Proc. R.
+# Soc. A 111, 110; validation/drag_references.py). Across: 0.7247. (0.716, carried here before as Goldman, Cox &
+# Brenner's, is not the rigid pair's: spheres each free to turn reach 0.71-0.72 at gaps of 1e-3 ... 1e-5 a and
+# tend to 0.7247 only as 1 / ln(1/gap), their counter-rotation being resisted logarithmically at contact.)
+TOUCHING_PAIR_ALONG = 0.6453
+TOUCHING_PAIR_ACROSS = 0.7247
 
 
 def sphere_array_k(phi):

@@ -61,7 +61,7 @@ def case(fn):
 # Drag along the axis (array_drag.py for the references). Isolated, the union has a Stokes radius a_s (drag
 # 6 pi mu a_s U) between those of a body inside it and one around it (the drag grows with the body, Hill & Power
 # 1956): inside, the two touching spheres of radius 3.5 cells at +-3.5 cells (each inside one sphere of the clump:
-# 0.5 + 3.5 = 4), 2 x 0.645 x 3.5 = 4.515 cells; around, the prolate spheroid of least drag containing the union,
+# 0.5 + 3.5 = 4), 2 x 0.6453 x 3.5 = 4.517 cells; around, the prolate spheroid of least drag containing the union,
 # 5.20 cells (semi-axes 7.93 x 4.50 cells). The fluid sees a PSM surface 0.11 to 0.17 cells inside the geometric
 # one (lbm/coupling/psm/psm_radius.h, d = 8 to 12 at tau 0.8): the inner body shrunk by 0.17 cells, 4.30 cells. In the array
 # the drag is 6 pi mu a_s U / (1 - 2.8373 a_s / L + theta phi): the O(a/L) term holds for any body (Hasimoto), the
@@ -76,14 +76,14 @@ def case(fn):
 # superficial velocity (U_x, U_y): the lateral force pushes the fluid sideways, so F_y alone is transient (zero in
 # the steady state). Isolated, xi = xi_array / (1 + 2.8373 xi_array / L) (the O(phi) term cancels in the ratio).
 # Bounds on xi_across / xi_along: two spheres resist broadside motion more, more so the farther apart: from 1 (one
-# sphere) to 0.716 / 0.645 = 1.110 when they touch (Stimson & Jeffery; Goldman, Cox & Brenner); here, at 1.5 R
-# apart, below 1.12 (1 % for the first-order array correction) and above half the touching pair's excess, 1.055
-# (linear in the distance would give 1.083). Halving or doubling the lateral force falls outside.
+# sphere) to 0.7247 / 0.6453 = 1.123 when they touch (the rigid pair, array_drag.py); here, at 1.5 R apart, below
+# 1.134 (1 % for the first-order array correction) and above half the touching pair's excess, 1.061 (linear in the
+# distance would give 1.092). Halving or doubling the lateral force falls outside.
 R, A = 4e-4, 3e-4
 CLUMP_CELLS = 30
 CENTRE = (1.5e-3, 1.5e-3, 1.5e-3)  # on cell faces; on the rank cut x = 15 cells with 2 ranks
 CLUMP_FORCE = 7e-4  # body force on the fluid [N/m^3]
-TOUCHING = TOUCHING_PAIR_ACROSS / TOUCHING_PAIR_ALONG  # 1.110
+TOUCHING = TOUCHING_PAIR_ACROSS / TOUCHING_PAIR_ALONG  # 1.123
 ANISOTROPY = (1 + (TOUCHING - 1) / 2, 1.01 * TOUCHING)
 
 
