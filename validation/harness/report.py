@@ -19,10 +19,13 @@ def fmt_ref(x, spec=".5g"):
 
 
 def fmt_tol(tol):
-    """A symmetric tolerance t as "t %", a band (lo, hi) about an expected bias as "lo ... hi %"."""
+    """A symmetric tolerance t as "t %", a band (lo, hi) about an expected bias as "lo ... hi %", a one-sided
+    bound (lo, None) as ">= lo %"."""
     if tol is None:
         return "—"
     lo, hi = band(tol)
+    if hi is None:
+        return f">= {100 * lo:+g} %"
     return f"{100 * hi:g} %" if lo == -hi else f"{100 * lo:+g} ... {100 * hi:+g} %"
 
 

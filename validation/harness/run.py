@@ -61,13 +61,15 @@ def run_one(case_name, case, run, mode, work_root, exes, mpirun):
 
 def passes(error, tol):
     """Within the tolerance: a number t is the band -t <= error <= t, a pair (lo, hi) the band lo <= error <= hi
-    (centred on an expected bias, validation/README.md). A recorded quantity (tolerance None) always passes."""
+    (centred on an expected bias, validation/README.md), a pair (lo, None) the one-sided bound lo <= error. A
+    recorded quantity (tolerance None) always passes."""
     if tol is None:
         return True
     lo, hi = band(tol)
-    return lo <= error <= hi
+    return lo <= error and (hi is None or error <= hi)
 
 
 def band(tol):
-    """(lo, hi) of a tolerance: a number t or a pair (lo, hi) (a list once read back from the JSON)."""
+    """(lo, hi) of a tolerance: a number t or a pair (lo, hi) (a list once read back from the JSON); hi None: no
+    upper bound."""
     return (-tol, tol) if isinstance(tol, (int, float)) else (tol[0], tol[1])

@@ -14,12 +14,14 @@ def test_symmetric_and_centred_bands():
     assert passes(0.2, (-0.04, 0.21)) and not passes(-0.05, (-0.04, 0.21)) and not passes(0.22, (-0.04, 0.21))
     assert passes(-0.05, [-0.1, 0.0])  # a band read back from the JSON is a list
     assert passes(5.0, None)  # recorded
+    assert passes(5.0, (0.5, None)) and not passes(0.4, [0.5, None])  # one-sided: no upper bound
 
 
 def test_tolerance_text():
     assert fmt_tol(0.1925) == "19.25 %"
     assert fmt_tol((-0.0421, 0.2114)) == "-4.21 ... +21.14 %"
     assert fmt_tol(None) == "—"
+    assert fmt_tol((0.52, None)) == ">= +52 %"
 
 
 def test_derived_runs_are_judged_by_the_case_tolerance():
