@@ -84,7 +84,12 @@ GRAINS = {"sphere": None, "sand0.81": 0.806, "sand0.67": 0.671}
 FALL = 28
 
 PLAN = {
-    "quick": [("sand0.81", 8, 5)],
+    # The grain's own band is wide (Haider & Levenspiel's scatter, tolerance()): a grain whose c_D were 25 % off
+    # would settle ~15-20 % off and could stay inside it. The sphere of the same column, against Schiller-Naumann
+    # (3 %), is what catches a drag 25 % off (its band, +-8 % about the blockage, is narrower than the +14 / -20 %
+    # that gives in u_t); the grain normalised by it (derived_runs) is judged without the box and the method's sphere
+    # error, so a grain-only drag error of 25 % leaves its +-15 % too.
+    "quick": [("sphere", 8, 5), ("sand0.81", 8, 5)],
     "medium": [("sphere", 8, 5), ("sphere", 8, 8), ("sand0.81", 8, 5), ("sand0.67", 8, 5),
                ("sand0.81", 8, 5, "template"), ("sand0.67", 8, 5, "template"),
                ("sand0.81", 8, 8, "template"), ("sand0.67", 8, 8, "template"),
