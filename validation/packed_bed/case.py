@@ -26,8 +26,8 @@ KC is an empirical fit for dense random beds: expected to hold near eps 0.35-0.5
 beds, where the spheres no longer form capillary channels (the thesis saw 17 % at eps 0.62). Asserted
 (tolerance()): a MEM bed within KC's scatter and its staircase's second-order bias (the hydraulic radius is ~1
 cell at d = 8), MEM extrapolated in 1/d^2 from two resolutions within KC's scatter, a PSM bed (the default
-coupling) above MEM's bed and below the bed of its fully covered cells (its leak); against KC for the poured
-beds only (the thinned ones are recorded).
+coupling) above MEM's bed and at least as permeable as the bed of spheres shrunk by a lone PSM sphere's leak
+(one-sided: no upper bound is derived); against KC for the poured beds only (the thinned ones are recorded).
 Periodic + body force rather than velocity inlet -> outflow: with an inlet the pressure over the bed builds up by
 compressibility with a time constant 3 nu L L_up / k (~3000 steps here, independent of the resolution), the
 periodic bed is steady within a few hundred steps. The body force acts on the fluid share (1 - B) of each cell
@@ -36,7 +36,6 @@ permeable still). A pressure-driven check of the first coupling version (the eps
 buffers, velocity inlet -> outflow, PSM) gave 4.0x KC from the pressure slope of its middle half.
 """
 import glob
-import math
 import os
 import re
 
@@ -85,8 +84,8 @@ VARIANTS = {"B1": {"weighting": "B1"}, "tau0.6": {"tau": 0.6}, "tau1.0": {"tau":
 # (bed, cells per d[, variant])
 PLAN = {
     # MEM, asserted within KC's scatter and its staircase's second-order bias, and the default coupling (PSM),
-    # whose leak is asserted against MEM's bed and the fully covered cells (tolerance()), and PSM's bounce-back
-    # with B3, asserted as MEM; ~20 s
+    # whose leak is asserted from below against MEM's bed and the lone sphere's leak (tolerance()), and PSM's
+    # bounce-back with B3, asserted as MEM; ~20 s
     "quick": [("eps0.40", 8, "mem"), ("eps0.40", 8), ("eps0.40", 8, "bb_B3")],
     "medium": [(b, 8) for b in BEDS] + [("eps0.40", 8, v) for v in VARIANTS] + [("eps0.40", 12), ("eps0.40", 16),
                                                                             ("eps0.40", 16, "mem")] +
@@ -148,11 +147,26 @@ def _staircase_bias(eps, d):
     return 1.5 / (8 * _hydraulic_radius(eps, d) ** 2)
 
 
-def _fully_covered_bound(eps, d):
-    """k_KC of the bed whose spheres are only their fully covered cells (centres within a - sqrt 3 / 2 cells: the
-    cells a PSM sphere blocks completely), over k_KC of the bed itself (same sphere centres)."""
-    shrink = 1 - math.sqrt(3) / d
+def _shrunk_bed(eps, d, shift):
+    """k_KC of the bed whose spheres are shrunk by `shift` cells of radius about the same centres, over k_KC of the
+    bed itself: d' = d - 2 shift, eps' = 1 - (1 - eps) (d'/d)^3."""
+    shrink = 1 - 2 * shift / d
     return kozeny_carman(1 - (1 - eps) * shrink ** 3, d * shrink) / kozeny_carman(eps, d)
+
+
+# The lone PSM sphere's leak (noble/B2): how far inside its geometric surface it acts [cells] at tau 0.6 / 0.8 / 1.0
+# and d = 8 / 12, calibrated against Hasimoto's array drag (lbm/include/lbm/coupling/psm/psm_radius.h).
+LONE_SPHERE_TAU = (0.6, 0.8, 1.0)
+LONE_SPHERE_LEAK = {8: (0.129, 0.167, 0.203), 12: (0.089, 0.116, 0.141)}
+
+
+def _lone_sphere_leak(tau, d):
+    """The lone sphere's leak [cells] at tau (linear between the calibrated taus, held outside) and d: d = 8's
+    below d = 12, d = 12's at and above it scaled by 12/d (leak times d is nearly constant over the calibration:
+    1.34 / 1.37 / 1.39 at d = 8 / 10 / 12, tau 0.8)."""
+    column = LONE_SPHERE_LEAK[8 if d < 12 else 12]
+    leak = float(np.interp(tau, LONE_SPHERE_TAU, column))
+    return leak if d < 12 else leak * 12.0 / d
 
 
 # Kozeny-Carman's own scatter for random dense beds (Kozeny's constant 4.5-5.5 in the literature, Carman's 180
@@ -168,7 +182,6 @@ def _fully_covered_bound(eps, d):
 # +6 % at d = 16. The nominal porosity (the series name, 0.04-0.06 below the lattice's) gives the smaller R_h,
 # the larger allowance. A permeability 2x too small or 1.67x too large leaves the band at d = 8.
 KC_SCATTER = 0.15
-LOOSE_KC = 2.0  # KC underpredicts loose beds (the thesis: +17 % at eps 0.62), allowed as a factor 2 there
 EXTRAPOLATED = "permeability (d -> infinity)"  # the derived runs' quantities
 PSM_OVER_MEM = "k_PSM / k_MEM"
 THINNED = None, "not asserted: a bed thinned by deleting spheres at random (lattice eps 0.55-0.66) is not the " \
@@ -180,12 +193,9 @@ def tolerance(run, mode, quantity):
     eps, d = float(st["bed"][3:]), st["d"]
     if quantity == PSM_OVER_MEM:
         # PSM leaks: its surface cells follow the solid only with the weight B(eps_s, tau) < eps_s, its effective
-        # surface lies inside the geometric one (liggghts_coupling/README.md: a_h - a = -0.17 cells at d 8, MEM
-        # +0.12): k_PSM > k_MEM at any porosity; at most the fully covered cells block (k_PSM <= LOOSE_KC x k_KC
-        # of them) while k_MEM >= (1 - KC_SCATTER) k_KC.
-        hi = LOOSE_KC * _fully_covered_bound(eps, d) / (1 - KC_SCATTER) - 1
-        return (0.0, round(hi, 2)), "PSM leaks (B < eps_s): k_PSM > k_MEM, and at most as permeable as its " \
-            "fully covered cells over MEM's lower bound"
+        # surface lies inside the geometric one (a lone sphere's by 0.13-0.20 cells at d 8, MEM's 0.06 outside):
+        # k_PSM > k_MEM at any porosity. No upper bound (see the PSM band below).
+        return (0.0, None), "PSM leaks (B < eps_s): k_PSM > k_MEM (one-sided: how much more a bed leaks has no model)"
     if st["deleted"] > 0:
         return THINNED
     if quantity == EXTRAPOLATED:
@@ -199,10 +209,23 @@ def tolerance(run, mode, quantity):
         # allowance for the walls' scatter about that mean
         return (-KC_SCATTER, round(KC_SCATTER + _staircase_bias(eps, d), 4)), "-0.15 ... 0.15 (KC's scatter) " \
             "+ 1.5 / (8 R_h^2) (the staircase's zero-mean wall offsets, second order, R_h in cells)"
-    # PSM: at least MEM's lower bound (it leaks), at most the bed of its fully covered cells (KC x 2 there)
-    hi = LOOSE_KC * _fully_covered_bound(eps, d) - 1
-    return (-KC_SCATTER, round(hi, 2)), "PSM: MEM's lower bound -0.15 ... 2 k_KC of the fully covered cells " \
-        "(the leak of the partially covered ones bounded)"
+    if st["weighting"] != "B2":
+        return None, "recorded: weighting %s (the lone-sphere leak below is B2's calibration)" % st["weighting"]
+    # PSM (noble, B2) leaks. In a partly covered cell the fluid follows the solid only with the weight
+    # B(eps_s, tau) < eps_s, so each sphere's effective no-slip surface lies inside its geometric one: a lone
+    # sphere's by _lone_sphere_leak(tau, d) cells (LONE_SPHERE_LEAK), none with hydrodynamic_radius auto (the fix
+    # grows the spheres by it). A bed adds to that leak (its fully covered cells pass on the momentum of the fluid
+    # streaming into them, docs/validation_findings.md) and takes none of it away, so it is at least as permeable as Kozeny-Carman's bed of the same centres with the spheres shrunk by
+    # that much, less KC's scatter; the lattice porosity is at most 0.06 above the nominal (the larger porosity,
+    # the smaller factor). eps0.40: +33 / +50 / +68 % at tau 0.6 / 0.8 / 1.0 and d 8, +12 % at d 12 (the measured
+    # +108 / +147 / +184 % at d 8 inside, half of them outside).
+    # No upper bound is derived: how much more than a lone sphere a bed leaks (~0.1 cell of radius more at d 8,
+    # measured) has no model, and the only geometric limit, the spheres shrunk to their fully covered cells
+    # (sqrt(3)/2 cells), lets k reach 12-19x KC at d 8. One-sided.
+    shift = 0.0 if st.get("hydrodynamic_radius") == "auto" else _lone_sphere_leak(st["tau"], d)
+    lo = (1 - KC_SCATTER) * _shrunk_bed(eps + 0.06, d, shift) - 1
+    return (round(lo, 4), None), "PSM leaks: at least KC's bed of spheres shrunk by the lone sphere's leak " \
+        "(psm_radius.h), less KC's scatter; no upper bound derived (the bed's extra leak has no model)"
 
 
 def derived_runs(records):
