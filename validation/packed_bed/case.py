@@ -43,6 +43,7 @@ import h5py
 import numpy as np
 
 from validation.case_helpers import pseudo_run
+from validation.couplings import couplings
 from validation.liggghts_log import thermo_rows
 
 TITLE = "packed bed of spheres, LIGGGHTS-poured, frozen; permeability vs Kozeny-Carman, eps ~ 0.36-0.64"
@@ -77,16 +78,15 @@ RE_TARGET = 0.1
 # series: (pour friction, fraction deleted after freezing); the nominal porosity names the series.
 BEDS = {"eps0.36": (0.0, 0.0), "eps0.40": (0.5, 0.0), "eps0.49": (0.5, 0.15), "eps0.58": (0.5, 0.30),
         "eps0.64": (0.5, 0.40)}
-# Single-setting variants; `method mem` (being added to the fix) is one more entry: "mem": {"method": "mem"}.
-VARIANTS = {"B1": {"weighting": "B1"}, "tau0.6": {"tau": 0.6}, "tau1.0": {"tau": 1.0},
-            "hr_auto": {"hydrodynamic_radius": "auto"}, "mem": {"method": "mem"},
-            "bb_B3": {"solid_operator": "bounce_back", "weighting": "B3"}}
+# Single-setting variants: the couplings by their names in validation/couplings.py, and tau and the radius.
+VARIANTS = {**couplings("noble_B1"), "tau0.6": {"tau": 0.6}, "tau1.0": {"tau": 1.0},
+            "hr_auto": {"hydrodynamic_radius": "auto"}, **couplings("mem", "bounce_back_B3")}
 # (bed, cells per d[, variant])
 PLAN = {
     # MEM, asserted within KC's scatter and its staircase's second-order bias, and the default coupling (PSM),
     # whose leak is asserted from below against MEM's bed and the lone sphere's leak (tolerance()), and PSM's
     # bounce-back with B3, asserted as MEM; ~20 s
-    "quick": [("eps0.40", 8, "mem"), ("eps0.40", 8), ("eps0.40", 8, "bb_B3")],
+    "quick": [("eps0.40", 8, "mem"), ("eps0.40", 8), ("eps0.40", 8, "bounce_back_B3")],
     "medium": [(b, 8) for b in BEDS] + [("eps0.40", 8, v) for v in VARIANTS] + [("eps0.40", 12), ("eps0.40", 16),
                                                                             ("eps0.40", 16, "mem")] +
               [(b, 8, "mem") for b in BEDS if b != "eps0.40"] + [("eps0.58", 16, "mem")],

@@ -18,6 +18,7 @@ import re
 import subprocess
 import sys
 
+from validation.couplings import couplings
 from validation.harness.run import run_one
 from validation.packed_bed import case
 
@@ -25,9 +26,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 BIN = os.path.join(ROOT, "build", "bin")
 MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe"]
 TAUS = (0.6, 0.8, 1.0)
-VARIANTS = {"noble_B2": {}, "noble_B1": {"weighting": "B1"},
-            "bounce_back_step": {"solid_operator": "bounce_back", "weighting": "step"},
-            "bounce_back_B3": {"solid_operator": "bounce_back", "weighting": "B3"}, "mem": {"method": "mem"}}
+VARIANTS = {"noble_B2": {}, **couplings("noble_B1", "bounce_back_step", "bounce_back_B3", "mem")}
 # (cells per diameter, box in cells, Zick & Homsy's K): phi 0.343 and 0.45 at d ~ 8 and ~ 12
 ARRAYS = [(0.343, 7.817, 9, 15.4), (0.45, 8.554, 9, 28.1), (0.343, 12.160, 14, 15.4), (0.45, 12.357, 13, 28.1)]
 

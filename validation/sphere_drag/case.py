@@ -26,6 +26,7 @@ import os
 
 from validation.blockage import drag_band, drag_exponent, sphere_array, widened
 from validation.case_helpers import acoustic_period, last_periods_mean, pseudo_run, unbounded
+from validation.couplings import couplings
 from validation.drag_references import mikhailov_freire, schiller_naumann
 from validation.liggghts_log import thermo_rows
 
@@ -58,11 +59,10 @@ ADVICE = ("The box dominates, not the resolution: at Re 20 and d = 8 the periodi
           "position is immaterial: 0.04 % spread over 0-0.5 cells (thesis 2 %).")
 
 U = 0.05  # inlet velocity, lattice units (Mach 0.087)
-DEFAULTS = dict(collision="trt", method="psm", operator="noble", weighting="B2", subcells=8)
-VARIANTS = {"mrt": {"collision": "mrt"}, "noble_B1": {"weighting": "B1"},
-            "superposition_B2": {"operator": "superposition"},
-            "superposition_B1": {"operator": "superposition", "weighting": "B1"},
-            "mem": {"method": "mem"}, "bounce_back_B3": {"operator": "bounce_back", "weighting": "B3"},
+DEFAULTS = dict(collision="trt", method="psm", solid_operator="noble", weighting="B2", subcells=8)
+# The couplings by their names in validation/couplings.py, and the collision and the sub-cell sampling.
+VARIANTS = {"mrt": {"collision": "mrt"},
+            **couplings("noble_B1", "superposition_B2", "superposition_B1", "mem", "bounce_back_B3"),
             "subcells0": {"subcells": 0}}
 CONVECTIVE_TIMES = 30  # run length in d/u; evaluate() reports the drift of the last fifth
 BLOCK = 16  # steps per thermo output, the drag averaged over them (fix ave/time)
@@ -101,7 +101,7 @@ def _run(re, d, width, extra=None):
     series = f"Re{re}" + (f" {variant}" if variant else "") + (" position" if offset else "")
     name = f"Re{re}_d{d}_H{width}d" + (f"_{variant}" if variant else "") + (f"_x{offset:g}" if offset else "")
     settings = dict(Re=re, d=d, H_over_d=width, tau=params["tau"], collision=s["collision"], method=s["method"],
-                    operator=s["operator"], weighting=s["weighting"], x_offset=offset,
+                    solid_operator=s["solid_operator"], weighting=s["weighting"], x_offset=offset,
                     **({"subcells": s["subcells"]} if s["subcells"] != DEFAULTS["subcells"] else {}))
     return dict(name=name, series=series, program="liggghts-lbm", template="sphere.in", params=params,
                 size=(lx, h, h), ranks=2, settings=settings)
