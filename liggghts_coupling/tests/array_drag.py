@@ -19,7 +19,9 @@ HASIMOTO_C = 2.8373
 # spheres cancel), with the corrected formulae of Townsend 2018 (arXiv:1802.08226) evaluated at lambda = 1 by its
 # script (Pecnut/stokesian-dynamics, find_resistance_scalars/functions_nearfield.py): A^X_11 = 0.99542,
 # A^X_12 = -0.35015, A^Y_11 = 0.99832, A^Y_12 = -0.27365. Along: 0.6453, Stimson & Jeffery's 0.645 (1926, Proc. R.
-# Soc. A 111, 110; validation/drag_references.py). Across: 0.7247. (0.716, carried here before as Goldman, Cox &
+# Soc. A 111, 110; validation/drag_references.py). Across: 0.7247. An independent check, the same repository's
+# mid-field scalars from Wilson's Lamb-solution code (2013, J. Comput. Phys. 245, 302;
+# scalars_general_resistance_midfield.txt) at a gap of 0.025 a: 0.6466 along, 0.7268 across. (0.716, carried here before as Goldman, Cox &
 # Brenner's, is not the rigid pair's: spheres each free to turn reach 0.71-0.72 at gaps of 1e-3 ... 1e-5 a and
 # tend to 0.7247 only as 1 / ln(1/gap), their counter-rotation being resisted logarithmically at contact.)
 TOUCHING_PAIR_ALONG = 0.6453
