@@ -179,7 +179,7 @@ def template_closed_form_drag_np2(ctx):
 # the union's rate in the same flow, where they cancel: what differs is the surface, which the digitisation at
 # 4 voxels per cell (a voxel is solid if its centre is) moves by at most half a voxel's diagonal, sqrt(3)/8 =
 # 0.22 cell, zero on average. That changes
-#  - the body's a^3, on which the walls' and the inertia's slowing (<= 3.9 % together, run_bodies) depend, by at
+#  - the body's a^3, on which the walls' and the inertia's slowing (<= 3.8 % together, run_bodies) depend, by at
 #    most 3 x 0.22 / 4.2 cells (its volume's radius) = 16 %: 0.6 % of the rate;
 #  - the staircase's swing (+-0.4 %, run_bodies), which both bodies show at the same orientations, as the
 #    coverage steps over one cell: a surface moved by 0.22 cell shifts it by at most 0.22 of its amplitude, 0.1 %.
