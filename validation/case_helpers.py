@@ -44,3 +44,24 @@ def pseudo_run(base, value, used, name, series, quantity, settings):
             "cell_updates": sum(r["cell_updates"] for r in used),
             "wall_seconds": round(sum(r["wall_seconds"] for r in used), 2), "ranks": base["ranks"],
             "from_runs": [r["name"] for r in used]}
+
+
+def parity_averaged_flow(rows, every, mass):
+    """Superficial velocity U per thermo row pair of a body-force-driven run whose thermo rows are (step, lbm steps,
+    Mach, drag, fluid momentum) every `every` (odd) steps: the fluid momentum over `mass` (rho V_box), averaged
+    over two successive rows; and the drag, averaged over the last two rows.
+
+    The momentum sums rho u = j + F/2 over the cells it counts. MEM counts the fluid cells, and there that sum is
+    the mass flux through the lattice planes. PSM counts every cell, and a covered cell's collision adds less than
+    F (it is blended with the solid operator), so the sum is high by F/2 per cell after an even step and low by
+    F/2 after an odd one (the AA pattern's swapped state holds the post-collision values): relative to U that is
+    nu / (2 k) in lattice units, +49 % of Kozeny-Carman's k at eps 0.446, d = 8, tau 0.8 in the packed bed. The
+    bounce_back operator's covered cells also swing between two states, step by step (the drag with them). Rows
+    at alternating parity, averaged in pairs, cancel both.
+    """
+    fresh = [r for r in rows if int(round(r[0])) % every == 0]  # the last row of the run repeats the one before
+    U = [r[4] / mass for r in fresh]
+    n = len(fresh) // 2 * 2
+    first = len(fresh) - n
+    return ([0.5 * (U[i] + U[i + 1]) for i in range(first, len(fresh), 2)],
+            0.5 * (fresh[-1][3] + fresh[-2][3]))

@@ -42,7 +42,7 @@ import re
 import h5py
 import numpy as np
 
-from validation.case_helpers import pseudo_run
+from validation.case_helpers import parity_averaged_flow, pseudo_run
 from validation.couplings import couplings
 from validation.liggghts_log import thermo_rows
 
@@ -142,7 +142,7 @@ def _hydraulic_radius(eps, d):
     return eps * d / (6 * (1 - eps))
 
 
-def _staircase_bias(eps, d):
+def staircase_bias(eps, d):
     """The largest relative excess of a MEM bed's permeability over the smooth spheres' (derivation above)."""
     return 1.5 / (8 * _hydraulic_radius(eps, d) ** 2)
 
@@ -207,7 +207,7 @@ def tolerance(run, mode, quantity):
         # PSM's bounce-back with B3 puts the mean wall where the sphere is (simple cubic arrays within 4 % of Zick &
         # Homsy at d = 8 and 12, docs/validation_findings.md); its grey surface cells are held to the staircase's
         # allowance for the walls' scatter about that mean
-        return (-KC_SCATTER, round(KC_SCATTER + _staircase_bias(eps, d), 4)), "-0.15 ... 0.15 (KC's scatter) " \
+        return (-KC_SCATTER, round(KC_SCATTER + staircase_bias(eps, d), 4)), "-0.15 ... 0.15 (KC's scatter) " \
             "+ 1.5 / (8 R_h^2) (the staircase's zero-mean wall offsets, second order, R_h in cells)"
     if st["weighting"] != "B2":
         return None, "recorded: weighting %s (the lone-sphere leak below is B2's calibration)" % st["weighting"]
@@ -271,26 +271,8 @@ def _thermo(work):
 
 def _every(steps):
     """The fix's diagnostics and the thermo rows every this many steps: odd, so that successive rows alternate
-    between even and odd steps (see _superficial_velocity)."""
+    between even and odd steps (see case_helpers.parity_averaged_flow)."""
     return steps // 20 // 2 * 2 + 1
-
-
-def _superficial_velocity(rows, every):
-    """U per thermo row pair: the fluid momentum (f_lb[12]) / (rho V_box), averaged over two successive rows.
-
-    The momentum sums rho u = j + F/2 over the cells it counts. MEM counts the fluid cells, and there that sum is
-    the mass flux through the lattice planes. PSM counts every cell, and a covered cell's collision adds less than
-    F (it is blended with the solid operator), so the sum is high by F/2 per cell after an even step and low by
-    F/2 after an odd one (the AA pattern's swapped state holds the post-collision values): relative to U that is
-    nu / (2 k) in lattice units, +49 % of KC's k at eps 0.446, d = 8, tau 0.8, which the first PSM figures of
-    this case included. The bounce_back operator's covered cells also swing between two states, step by step
-    (the drag with them). Rows at alternating parity, averaged in pairs, cancel both.
-    """
-    fresh = [r for r in rows if int(round(r[0])) % every == 0]  # the last row of the run repeats the one before
-    U = np.array([r[4] for r in fresh]) / (RHO * (4 * D) ** 3)
-    drag = np.array([r[3] for r in fresh])
-    n = len(fresh) // 2 * 2
-    return 0.5 * (U[len(fresh) - n::2] + U[len(fresh) - n + 1::2]), 0.5 * (drag[-1] + drag[-2])
 
 
 def _flow_dt(tau, n):
@@ -301,7 +283,8 @@ def _flow_dt(tau, n):
 def evaluate(run, work):
     rows = _thermo(work)[1:]  # the first row is the set-up (no flow yet)
     V = (4 * D) ** 3
-    U, drag = _superficial_velocity(rows, _every(run["params"]["steps"]))
+    U, drag = parity_averaged_flow(rows, _every(run["params"]["steps"]), RHO * V)
+    U = np.array(U)
     m = len(U)
     u_last = U[4 * m // 5:].mean()
     drift = u_last / U[3 * m // 5:4 * m // 5].mean() - 1

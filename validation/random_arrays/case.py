@@ -1,0 +1,195 @@
+"""Stokes flow through fixed random arrays of spheres against the resolved-simulation drag law of van der Hoef,
+Beetstra & Kuipers (J. Fluid Mech. 528 (2005) 233) and Beetstra, van der Hoef & Kuipers (AIChE J. 53 (2007) 489),
+the reference for suspensions and beds between the dilute limit and the packed bed.
+
+    +-----------------+   periodic cube of side L, N ~ 54 spheres of diameter d placed by random sequential
+    |  o     o    o   |   addition (validation/hindered_settling/placement.py; no two closer than d), held in
+    |     o     o     |   place (mode one-way); a body force f along z on the fluid (its share 1 - B of each
+    |  o    o      o  |   cell) drives Re = U d / nu ~ 0.1; three arrangements (seeds) per solid fraction.
+    +-----------------+
+
+Measured: the superficial velocity U (the fluid momentum over rho L^3, averaged over two steps of opposite parity:
+case_helpers.parity_averaged_flow) once steady, and from it the permeability k = mu U / f. In the references'
+convention the drag per sphere without the mean pressure gradient's share, F_d = (1 - phi) F_total, over Stokes'
+3 pi mu d U is, with N F_total = f L^3 (pressure-driven; here the body force acts like the mean gradient on the fluid,
+so the fix's hydrodynamic force on the spheres is F_d already):
+    F = (1 - phi) d^2 / (18 phi k),
+and against it Beetstra's fit in the Stokes limit (the Re term adds 0.3-1 % at Re 0.1, included):
+    F = 10 phi / (1 - phi)^2 + (1 - phi)^2 (1 + 1.5 sqrt(phi)) + (Re term),
+its first term Kozeny-Carman's (constant 180) in this convention. phi is the spheres' volume over L^3 (the lattice
+porosity differs by the staircase or the fraction sampling; it is noted).
+
+Asserted (tolerance()) for mem and bounce_back/B3 within Kozeny-Carman's scatter and the staircase's bias; the
+default noble/B2 is recorded. Not allowed for: the fit's own accuracy against the simulations it was fitted to
+(not read in a source here), and the arrangement at ~54 spheres (three seeds show its spread).
+"""
+import math
+
+import numpy as np
+
+from validation.case_helpers import parity_averaged_flow
+from validation.couplings import couplings
+from validation.hindered_settling.placement import random_sequential_addition, solid_fraction, sphere_count
+from validation.liggghts_log import thermo_rows
+from validation.packed_bed.case import KC_SCATTER, staircase_bias
+
+TITLE = "fixed random arrays of spheres (RSA), Stokes flow; drag against Beetstra / van der Hoef, phi 0.1-0.3"
+DESCRIPTION = ("~54 spheres of d = 8 cells placed by random sequential addition in a periodic cube, held in place "
+               "(mode one-way), fluid driven along z by a body force at Re ~ 0.1, TRT, tau 0.8; three arrangements "
+               "per solid fraction. Quantity: the drag per sphere F = (1 - phi) d^2 / (18 phi k) in units of "
+               "3 pi mu d U, from the permeability k = mu U / f (U superficial, f the body force). Series: solid "
+               "fraction and coupling (the default noble/B2, bounce_back/B3, mem).")
+REFERENCE = ("Beetstra, van der Hoef & Kuipers, AIChE J. 53 (2007) 489 (after van der Hoef et al., J. Fluid Mech. "
+             "528 (2005) 233): F = 10 phi/(1-phi)^2 + (1-phi)^2 (1 + 1.5 sqrt(phi)) + 0.413 Re/(24 (1-phi)^2) "
+             "[1/(1-phi) + 3 phi (1-phi) + 8.4 Re^-0.343] / [1 + 10^(3 phi) Re^(-(1+4 phi)/2)]")
+THESIS = {}
+ADVICE = ("For suspensions and beds between phi 0.1 and 0.3 at d = 8: method mem (+5.3 / +7.1 / +0.9 % from Beetstra "
+          "et al. at phi 0.1 / 0.2 / 0.3, means of three arrangements) or bounce_back/B3 for fixed arrays (+7.4 / "
+          "+10.0 / +4.1 %); the default noble/B2 leaks more with phi (-7.0 / -12.2 / -24.2 %). With ~54 spheres the "
+          "arrangement alone moves F by +-5 %: average several.")
+DERIVED_TITLE = "Spread over the arrangements"
+
+D_CELLS = 8
+TAU = 0.8
+NU_LAT = (TAU - 0.5) / 3
+DX, RHO = 1e-3, 1000.0  # dx 1 mm, dt 1 ms: lattice values read directly in SI (velocity 1 m/s, nu 1e-3 m^2/s)
+N_SPHERES = 54
+RE_TARGET = 0.1
+SEEDS = (11, 12, 13)
+COUPLINGS = {"noble_B2": {}, **couplings("bounce_back_B3", "mem")}
+PLAN = {
+    "quick": [(0.3, "mem", 11), (0.3, "bounce_back_B3", 11)],
+    "medium": [(phi, c, seed) for phi in (0.1, 0.2, 0.3) for c in COUPLINGS for seed in SEEDS],
+}
+PLAN["full"] = PLAN["medium"]
+
+
+def beetstra(phi, re):
+    """F_d / (3 pi mu d U_sup) of a random array (Beetstra et al. 2007)."""
+    stokes = 10 * phi / (1 - phi) ** 2 + (1 - phi) ** 2 * (1 + 1.5 * math.sqrt(phi))
+    inertia = 0.413 * re / (24 * (1 - phi) ** 2) * (1 / (1 - phi) + 3 * phi * (1 - phi) + 8.4 * re ** -0.343) / \
+        (1 + 10 ** (3 * phi) * re ** (-(1 + 4 * phi) / 2))
+    return stokes + inertia
+
+
+def _box(phi):
+    """Cube side [cells] holding N_SPHERES at phi."""
+    return round((N_SPHERES * math.pi / 6 * D_CELLS ** 3 / phi) ** (1 / 3))
+
+
+def _every(steps):
+    return steps // 20 // 2 * 2 + 1  # odd: successive rows alternate in parity (parity_averaged_flow)
+
+
+def _run(phi_target, coupling, seed):
+    L = _box(phi_target)
+    n = sphere_count(phi_target, D_CELLS, L)
+    phi = solid_fraction(n, D_CELLS, L)
+    centres = random_sequential_addition(n, D_CELLS, L, seed)
+    atoms = "\n".join(f"create_atoms    1 single {x * DX:.9g} {y * DX:.9g} {z * DX:.9g} units box"
+                      for x, y, z in centres)
+    s = {"method": "psm", "weighting": "B2", **COUPLINGS[coupling]}
+    # the body force that gives Re_target if the reference held: f = mu U / k, k from F
+    U = RE_TARGET * NU_LAT / D_CELLS
+    k = (1 - phi) * D_CELLS ** 2 / (18 * phi * beetstra(phi, RE_TARGET))
+    f = NU_LAT * U / k  # lattice (rho 1); in SI rho f dx / dt^2
+    # the mean flow of a Darcy medium relaxes as exp(-nu t / k) (dU/dt = f - nu U / k): 20 k / nu steps, at least
+    # 1000 (the pore flow's own modes, spacing^2 / (4 pi^2 nu) ~ 60 steps, are faster)
+    steps = max(1000, int(20 * k / NU_LAT)) // 10 * 10
+    extra = "".join(f"{key} {v} " for key, v in s.items() if key not in ("weighting", "method"))
+    params = dict(n=n, cells_per_d=D_CELLS, length=f"{L * DX:.9g}", skin=f"{0.1 * D_CELLS * DX:.6g}",
+                  dt=f"{1e-3:.9g}", atoms=atoms, diameter=f"{D_CELLS * DX:.9g}", dx=f"{DX:.9g}",
+                  nu=f"{NU_LAT * 1e-3:.9g}", rho=RHO, method=s["method"], weighting=s["weighting"],
+                  f=f"{f * RHO * DX / 1e-6:.9g}", every=_every(steps), extra=extra, steps=steps, phi=phi, box=L)
+    return dict(name=f"phi{phi_target}_{coupling}_s{seed}", series=f"phi {phi_target} {coupling}",
+                program="liggghts-lbm", template="array.in", params=params, size=(L, L, L), ranks=2,
+                settings=dict(phi=round(phi, 4), d=D_CELLS, tau=TAU, Re=RE_TARGET, coupling=coupling, seed=seed,
+                              spheres=n))
+
+
+def runs(mode):
+    return [_run(*p) for p in PLAN[mode]]
+
+
+def tolerance(run, mode, quantity):
+    st = run["settings"]
+    if st["coupling"] == "noble_B2":
+        return None, "recorded: the default PSM leaks (packed_bed); how much in an array has no bound derived here"
+    # The fit's dense term is Kozeny-Carman's, whose constant scatters by KC_SCATTER in k (packed_bed); its dilute
+    # term is Stokes' law. MEM's staircase (and bounce_back/B3, calibrated to it) may raise k by up to
+    # staircase_bias (packed_bed's derivation, second order in 1 / R_h): F = (1 - phi) d^2 / (18 phi k) moves
+    # inversely. Not allowed for: the arrangement at 54 spheres and the fit's own accuracy (not read here).
+    bias = staircase_bias(1 - st["phi"], st["d"])
+    return (round(1 / (1 + KC_SCATTER + bias) - 1, 4), round(1 / (1 - KC_SCATTER) - 1, 4)), \
+        "Kozeny-Carman's scatter (15 % in k) and the staircase's k excess 1.5 / (8 R_h^2), as 1 / k"
+
+
+def evaluate(run, work):
+    p = run["params"]
+    with open(f"{work}/liggghts-lbm.log") as fh:
+        rows = thermo_rows(fh.read(), 5, marker="lb[6]")[1:]
+    L = p["box"]
+    U, drag = parity_averaged_flow(rows, p["every"], RHO * (L * DX) ** 3)
+    U = np.array(U)
+    m = len(U)
+    u_last = U[4 * m // 5:].mean()
+    drift = u_last / U[3 * m // 5:4 * m // 5].mean() - 1
+    f = float(p["f"])
+    nu = float(p["nu"])
+    k = RHO * nu * u_last / f  # [m^2]
+    phi, d = p["phi"], D_CELLS * DX
+    F = (1 - phi) * d * d / (18 * phi * k)
+    re = u_last * d / nu
+    ref = beetstra(phi, re)
+    balance = drag / (f * (L * DX) ** 3 * (1 - phi))  # the spheres carry the body force on the fluid
+    return [dict(quantity="drag F / (3 pi mu d U)", value=float(F), reference=float(ref), error=float(F / ref - 1),
+                 extra={"phi": f"{phi:.4f}", "Re": f"{re:.3f}", "drift": f"{100 * drift:+.3f} %",
+                        "spheres": p["n"], "drag / (f (1 - phi) L^3)": f"{balance:.4f}"})]
+
+
+def derived(records):
+    by = {}
+    for r in records:
+        if r.get("value") is not None:
+            by.setdefault(r["series"], []).append(r["error"])
+    return [f"{series}: mean {100 * np.mean(e):+.1f} %, seeds {' / '.join(f'{100 * x:+.1f}' for x in e)} %"
+            for series, e in by.items()]
+
+
+def plot(c, out_dir):
+    """random_arrays.png: F over Beetstra's against phi, a line per coupling through the means of its arrangements
+    (each arrangement a dot), and the mean |error| against the cell updates of a run; None without matplotlib."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return None
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
+    for coupling, colour in zip(COUPLINGS, ("tab:red", "tab:blue", "tab:green")):
+        runs = [r for r in c["runs"] if r["settings"]["coupling"] == coupling and r["error"] is not None]
+        phis = sorted({r["settings"]["phi"] for r in runs})
+        if not phis:
+            continue
+        ratio = [[1 + r["error"] for r in runs if r["settings"]["phi"] == p] for p in phis]
+        cost = [np.mean([r["cell_updates"] for r in runs if r["settings"]["phi"] == p]) for p in phis]
+        left.plot([r["settings"]["phi"] for r in runs], [1 + r["error"] for r in runs], ".", color=colour, alpha=0.5)
+        left.plot(phis, [np.mean(x) for x in ratio], "o-", color=colour, label=coupling)
+        right.loglog(cost, [abs(np.mean(x) - 1) for x in ratio], "o-", color=colour, label=coupling)
+        for p, x, e in zip(phis, cost, ratio):
+            right.annotate(f"phi {p:.2f}", (x, abs(np.mean(e) - 1)), fontsize=7, xytext=(3, 3),
+                           textcoords="offset points")
+    left.axhline(1.0, color="black", lw=0.8, label="Beetstra et al. 2007")
+    left.set_xlabel("solid fraction phi")
+    left.set_ylabel("F / F_Beetstra (d = 8 cells, Re 0.1)")
+    right.set_xlabel("cell updates of one run (cells x steps)")
+    right.set_ylabel("|mean error| over the arrangements")
+    for ax in (left, right):
+        ax.grid(True, which="both", lw=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle("random arrays (RSA, ~54 spheres, 3 arrangements): drag against Beetstra / van der Hoef")
+    fig.tight_layout()
+    png = f"{out_dir}/{c['case']}.png"
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+    return png
