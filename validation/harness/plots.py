@@ -1,10 +1,7 @@
 """One PNG per case, <results>/<case>.png: |error| of each series against its cost (cell updates, wall seconds),
 with the target errors of the report's summary as lines. Recorded quantities (no reference) and checks (a balance
-or a bound, not an accuracy) are not plotted. A case whose series are not a cost ladder (random_arrays: solid
-fractions and arrangements) draws its own figure with plot(c, out_dir)."""
+or a bound, not an accuracy) are not plotted."""
 import os
-
-from validation.harness.cases import load_case
 
 TARGETS = [0.05, 0.02, 0.01]  # the target errors of the report's summary table
 
@@ -13,9 +10,6 @@ def plot_case(c, out_dir):
     """The PNG's path, or None when the case has no runs or matplotlib is missing."""
     if not c["runs"]:
         return None
-    case = load_case(c["case"])
-    if hasattr(case, "plot"):
-        return case.plot(c, out_dir)
     try:
         import matplotlib
         matplotlib.use("Agg")

@@ -156,9 +156,10 @@ def derived(records):
             for series, e in by.items()]
 
 
-def plot(c, out_dir):
-    """random_arrays.png: F over Beetstra's against phi, a line per coupling through the means of its arrangements
-    (each arrangement a dot), and the mean |error| against the cell updates of a run; None without matplotlib."""
+def figure(records, out_dir):
+    """random_arrays_drag.png: F over Beetstra's against phi, a line per coupling through the means of its
+    arrangements (each arrangement a dot), and the mean |error| against the cell updates of a run; None without
+    matplotlib."""
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -167,7 +168,7 @@ def plot(c, out_dir):
         return None
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
     for coupling, colour in zip(COUPLINGS, ("tab:red", "tab:blue", "tab:green")):
-        runs = [r for r in c["runs"] if r["settings"]["coupling"] == coupling and r["error"] is not None]
+        runs = [r for r in records if r["settings"]["coupling"] == coupling and r["error"] is not None]
         phis = sorted({r["settings"]["phi"] for r in runs})
         if not phis:
             continue
@@ -189,7 +190,7 @@ def plot(c, out_dir):
         ax.legend(fontsize=8)
     fig.suptitle("random arrays (RSA, ~54 spheres, 3 arrangements): drag against Beetstra / van der Hoef")
     fig.tight_layout()
-    png = f"{out_dir}/{c['case']}.png"
+    png = f"{out_dir}/random_arrays_drag.png"
     fig.savefig(png, dpi=110)
     plt.close(fig)
     return png
