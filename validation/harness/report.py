@@ -81,7 +81,7 @@ def _case_section(c, out_dir):
             name, cells, steps, notes = f"{r['name']} (derived)", "—", "—", "from " + ", ".join(r["from_runs"])
         else:
             name, cells, steps = r["name"], r["cells"], r["steps"]
-            notes = "; ".join(f"{k} {v}" for k, v in r["extra"].items())
+            notes = "; ".join(f"{k} {v}" for k, v in r["extra"].items() if not k.startswith("_"))  # _: data
         status = "" if r.get("passed", True) else " **FAIL**"
         lines.append(f"| {name} | {settings} | {r['quantity']} | {r['value']:.5g} | "
                      f"{fmt_ref(r['reference'])} | {fmt_err(r['error'])}{status} | {fmt_tol(r.get('tolerance'))} | "
@@ -94,6 +94,10 @@ def _case_section(c, out_dir):
     lines.append("Tolerances: " + " ".join(f"{s}: {'; '.join(sorted(v))}." for s, v in reasons.items()))
     lines.append("")
     lines += derived_notes(load_case(c["case"]), c["runs"])
+    figure = getattr(load_case(c["case"]), "figure", None)  # the case's own plot of its measurements
+    png = figure and figure(c["runs"], out_dir)
+    if png:
+        lines += [f"![{c['case']}: {os.path.basename(png)}]({os.path.basename(png)})", ""]
     png = plot_case(c, out_dir)
     if png:
         lines += [f"![{c['case']}: error against cost]({os.path.basename(png)})", ""]
