@@ -1,0 +1,70 @@
+"""<results>/fluidised_bed_curve.png: per run, the pressure drop against the inlet velocity (ascending and descending
+levels, the bed's buoyant weight per area, Kozeny-Carman and Ergun for the packed bed at its voidage, Ergun's u_mf)
+and the bed voidage against the velocity with Richardson & Zaki's expansion."""
+import os
+
+from validation.fluidised_bed import case as C
+from validation.fluidised_bed.fluidisation import ergun_gradient, ergun_u_mf, kozeny_carman_gradient
+
+
+def _curve_runs(records):
+    return [r for r in records if r["quantity"] == C.PLATEAU and "_levels" in r["extra"]]
+
+
+def figure(records, out_dir):
+    runs = _curve_runs(records)
+    if not runs:
+        return None
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return None
+    u_t, re_t = C.terminal()
+    from validation.hindered_settling.hindrance import richardson_zaki_n
+    n = richardson_zaki_n(re_t)
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.4))
+    for r in runs:
+        lv = r["extra"]["_levels"]
+        w_a = lv[0]["dp"] / lv[0]["dpA_W"]  # the buoyant weight per area
+        up = [x for x in lv if x["up"]]
+        down = [x for x in lv if not x["up"]]
+        label = r["name"]
+        ax.plot([x["u"] * 1e3 for x in up], [x["dp"] for x in up], "o-", color="C0", label=f"{label}: U up")
+        ax.plot([x["u"] * 1e3 for x in down], [x["dp"] for x in down], "s--", mfc="none", color="C3",
+                label=f"{label}: U down")
+        bx.plot([x["u"] * 1e3 for x in up], [x["eps_bed"] for x in up], "o-", color="C0", label=f"{label}: U up")
+        bx.plot([x["u"] * 1e3 for x in down], [x["eps_bed"] for x in down], "s--", mfc="none", color="C3",
+                label=f"{label}: U down")
+        onset = [x for x in up if x["dpA_W"] < 0.8][-1]
+        eps, h = onset["eps_bed"], 2 * (onset["z50"] - C.Z_D)
+        umax = max(x["u"] for x in lv)
+        us = [umax * i / 100 for i in range(101)]
+        args = (eps, C.D, C.NU, C.RHO_F)
+        ax.plot([u * 1e3 for u in us], [min(kozeny_carman_gradient(u, *args) * h, 2 * w_a) for u in us], "k-", lw=1,
+                label=f"Kozeny-Carman, eps {eps:.3f}, H {h * 1e3:.1f} mm")
+        ax.plot([u * 1e3 for u in us], [min(ergun_gradient(u, *args) * h, 2 * w_a) for u in us], "k:", lw=1,
+                label="Ergun (context)")
+        ax.axhline(w_a, color="g", lw=1.5, label="buoyant weight / area (reference)")
+        u_mf = ergun_u_mf(eps, C.D, C.NU, C.RHO_F, C.RHO_P, C.G)
+        ax.axvline(u_mf * 1e3, color="g", ls="--", lw=1, label=f"Ergun u_mf {u_mf * 1e3:.3f} mm/s")
+        ax.set_ylim(0, 1.3 * w_a)
+        ue = [u_mf * 0.8 + (umax - 0.8 * u_mf) * i / 100 for i in range(101)]
+        bx.plot([u * 1e3 for u in ue], [(u / u_t) ** (1 / n) for u in ue], "k-", lw=1,
+                label=f"Richardson-Zaki U = u_t eps^n (n {n:.2f}, u_t {u_t * 1e3:.1f} mm/s)")
+    ax.set_xlabel("inlet (superficial) velocity U [mm/s]")
+    ax.set_ylabel("pressure drop over the column [Pa]")
+    ax.set_title("pressure drop")
+    ax.legend(fontsize=7, loc="lower right")
+    bx.set_xlabel("inlet (superficial) velocity U [mm/s]")
+    bx.set_ylabel("bed voidage 1 - N V / (A H), H = 2 (z50 - z_d)")
+    bx.set_title("bed expansion")
+    bx.legend(fontsize=7, loc="lower right")
+    for a in (ax, bx):
+        a.grid(alpha=0.3)
+    fig.tight_layout()
+    path = os.path.join(out_dir, "fluidised_bed_curve.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
