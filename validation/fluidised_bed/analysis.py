@@ -7,6 +7,8 @@ import math
 import os
 import statistics
 
+import h5py
+import numpy as np
 from validation.liggghts_log import thermo_rows
 
 from validation.fluidised_bed import case as C
@@ -45,6 +47,18 @@ def _interior(bins, z_lo, z_hi):
     return -slope, 1 - statistics.fmean(sf for _, _, sf in pts)
 
 
+def channel_ratio(checkpoint, z_lo, z_hi):
+    """The fastest vertical column's mean u_z over the bed's interior planes [z_lo, z_hi) (cells), over the mean of
+    all columns: ~1-2 in a homogeneous bed, large when the flow bypasses the bed through a channel. From the level's
+    restart checkpoint (the populations of the AA pattern's stored state, directions swapped on odd steps: the ratio
+    to the mean is the same either way)."""
+    with h5py.File(checkpoint, "r") as h5:
+        f = np.asarray(h5["populations"][:, z_lo:z_hi])
+    cz = np.array([0, 0, 0, 0, 0, 1, -1, 0, 0, 0, 0, 1, -1, -1, 1, 1, -1, -1, 1])  # lbm/core/d3q19.h
+    column = (np.tensordot(cz, f, 1) / f.sum(0)).mean(axis=0)
+    return float(column.max() / column.mean()) if column.mean() > 0 else float(column.min() / column.mean())
+
+
 def levels(run, work):
     """One dict per level: u, dP, its block scatter and drift, z50, eps_bed, G and eps of the interior, F/W, the
     bottom layer's mean height."""
@@ -68,10 +82,12 @@ def levels(run, work):
         top = C.Z_D + height
         bins = _profile_means(os.path.join(work, f"profile_{k}.csv"), end - window, end)
         grad, eps_in = _interior(bins, C.Z_D + C.D, top - C.D)
+        channel = channel_ratio(os.path.join(work, f"level{k}.rst.lbm.h5"), round((C.Z_D + C.D) / C.DX),
+                                round((top - C.D) / C.DX))
         out.append(dict(level=k, u=u, dp=statistics.fmean(dp), dp_sem=statistics.stdev(dp) / math.sqrt(len(dp)),
                         drift=(statistics.fmean(dp[half:]) - statistics.fmean(dp[:half])) / statistics.fmean(dp),
                         dpA_W=statistics.fmean(dp) * area / weight, z50=z50, eps_bed=eps_bed,
-                        z50_drift=win[-1][4] - win[0][4], grad=grad, eps_in=eps_in,
+                        z50_drift=win[-1][4] - win[0][4], grad=grad, eps_in=eps_in, channel=channel,
                         force_W=statistics.fmean(r[5] for r in win) / weight,
                         z_bottom=statistics.fmean(r[7] for r in win), up=k <= _turn(p["levels_exact"]),
                         mach=max(r[2] for r in rows if start + 1 < r[1] <= end + 1),
@@ -104,7 +120,7 @@ def evaluate_bed(run, work):
     u_t, re_t = C.terminal()
     table = [{k: (round(v, 7) if isinstance(v, float) else v) for k, v in x.items() if v is not None} for x in lv]
     notes = {"levels fluidised": ", ".join(f"{x['u']:g}" for x in fluid),
-             "per level": "; ".join(f"U {x['u']:g} dP A/W {x['dpA_W']:.4f}" for x in fluid),
+             "per level": "; ".join(f"U {x['u']:g} dP A/W {x['dpA_W']:.4f} channel {x['channel']:.1f}" for x in fluid),
              "drift": f"{max(abs(x['drift']) for x in fluid):.4f} (largest, second half of a window over its first)",
              "_levels": table}
     results = [dict(quantity=C.PLATEAU, value=plateau * area / weight, reference=1.0,

@@ -91,7 +91,8 @@ def _levels(levels, planes, width_m, lz_m):
         text.append(template.substitute(
             level=i, previous=i - 1, u=f"{u:.9g}", steps=steps, materials=MATERIALS.format(dem_dt=DT / EVERY),
             z_d=Z_D, g=G, dx=DX, nu=f"{NU:.10g}", dt=DT, every=EVERY, u_max=0.05, h1=Z_D / 2, h2=lz_m - 4 * DX,
-            sample=SAMPLE, planes=planes, every_out=SAMPLE * EVERY, nevery=5 * EVERY, nrepeat=SAMPLE // 5, dem_steps=steps * EVERY))
+            sample=SAMPLE, planes=planes, every_out=SAMPLE * EVERY, nevery=5 * EVERY, nrepeat=SAMPLE // 5,
+            dem_steps=steps * EVERY))
     return "\n".join(text)
 
 
@@ -188,11 +189,13 @@ def derived(records):
             continue
         lines.append(f"{r['name']}: level, U [m/s], dP [Pa] (+- block s.e., drift), dP A / W, force / W, "
                      "median height z50 [mm], bed voidage, interior voidage, interior k / k_KC, bottom layer "
-                     "mean height [mm], max Mach")
+                     "mean height [mm], max Mach, channel (the fastest column's u_z over the mean, bed interior, "
+                     "end of level)")
         for x in r["extra"]["_levels"]:
             k_ratio = RHO_F * NU * x["u"] / x["grad"] * 180 * (1 - x["eps_in"]) ** 2 / (x["eps_in"] ** 3 * D ** 2)
             lines.append(f"{r['name']} {x['level']} ({'up' if x['up'] else 'down'}): U {x['u']:g}, dP "
                          f"{x['dp']:.4f} (+-{x['dp_sem']:.4f}, {100 * x['drift']:+.2f} %), {x['dpA_W']:.4f}, "
                          f"{x['force_W']:.4f}, {1e3 * x['z50']:.2f}, {x['eps_bed']:.4f}, {x['eps_in']:.4f}, "
-                         f"{k_ratio:.3f}, {1e3 * x['z_bottom']:.2f}, {x['mach']:.4f}")
+                         f"{k_ratio:.3f}, {1e3 * x['z_bottom']:.2f}, {x['mach']:.4f}, "
+                         f"{x.get('channel', float('nan')):.1f}")
     return lines
