@@ -14,9 +14,11 @@ from validation.liggghts_log import thermo_rows
 from validation.fluidised_bed import case as C
 from validation.fluidised_bed.fluidisation import (ergun_gradient, ergun_u_mf, kozeny_carman_gradient,
                                                    richardson_zaki_voidage, wen_yu_u_mf)
-from validation.hindered_settling.hindrance import richardson_zaki_n
+from validation.hindered_settling.hindrance import richardson_zaki_n, yin_koch_fit
 
-PACKED, FLUIDISED = 0.8, 1.2  # dP A / W below: a packed level (Darcy fit); U / u_mf above: a fluidised level
+# dP A / W below which the ascending levels before the first above it are packed (the Darcy fit); U / u_mf (where
+# that fit meets the weight) from which a level, up or down, is fluidised (the plateau)
+PACKED, FLUIDISED = 0.8, 1.2
 
 
 def _profile_means(path, first, last):
@@ -105,7 +107,11 @@ def evaluate_bed(run, work):
     lv, weight = levels(run, work)
     area = run["params"]["area"]
     nu, rho, d = C.NU, C.RHO_F, C.D
-    up_packed = [x for x in lv if x["up"] and x["dpA_W"] < PACKED]
+    up_packed = []  # the ascending levels before the first whose dP carries most of the weight
+    for x in lv:
+        if not x["up"] or x["dpA_W"] >= PACKED:
+            break
+        up_packed.append(x)
     if not up_packed:
         raise ValueError("no ascending packed level (dP A / W < 0.8)")
     slope = sum(x["u"] * x["dp"] for x in up_packed) / sum(x["u"] ** 2 for x in up_packed)  # Darcy, through 0
@@ -114,7 +120,7 @@ def evaluate_bed(run, work):
     if not fluid:
         raise ValueError("no fluidised level (U >= 1.2 u_mf)")
     plateau = statistics.fmean(x["dp"] for x in fluid)
-    u_mf = plateau / slope
+    u_mf = u_mf_w  # as Ergun's: where the packed bed's dP reaches the buoyant weight per area
     onset = up_packed[-1]
     eps_mf = onset["eps_bed"]
     u_t, re_t = C.terminal()
@@ -138,19 +144,25 @@ def evaluate_bed(run, work):
         "Ergun": f"k / k_Ergun {k_sim / k_er:.4f}", "Re": f"{up_packed[-1]['u'] * d / nu:.3f}"}))
     ref = ergun_u_mf(eps_mf, d, nu, rho, C.RHO_P, C.G)
     results.append(dict(quantity=C.U_MF, value=u_mf, reference=ref, error=u_mf / ref - 1, extra={
-        "eps_mf (bed)": f"{eps_mf:.4f}", "plateau": f"{plateau:.5g} Pa", "Darcy slope": f"{slope:.5g} Pa s/m",
+        "eps_mf (bed)": f"{eps_mf:.4f}", "Darcy slope": f"{slope:.5g} Pa s/m",
+        "at the measured plateau": f"{plateau / slope:.5g} m/s (plateau {plateau:.5g} Pa)",
         "Re_mf": f"{u_mf * d / nu:.3f}",
         "Ergun at the interior eps": f"{ergun_u_mf(onset['eps_in'], d, nu, rho, C.RHO_P, C.G):.5g} m/s",
         "Wen-Yu": f"{wen_yu_u_mf(d, nu, rho, C.RHO_P, C.G):.5g} m/s"}))
     for x in lv:
         if x["up"] and x in fluid:
             eps_rz = richardson_zaki_voidage(x["u"], u_t, re_t)
+            k_yk, n_yk = yin_koch_fit(re_t)
+            eps_yk = (x["u"] / (k_yk * u_t)) ** (1 / n_yk)
             results.append(dict(quantity=f"{C.VOIDAGE}{x['u']:g}", value=x["eps_bed"], reference=eps_rz,
                                 error=x["eps_bed"] / eps_rz - 1, extra={
                                     "U/u_mf": f"{x['u'] / u_mf:.2f}", "z50 drift": f"{x['z50_drift'] * 1e3:+.2f} mm "
                                     "over the window", "eps (interior planes)": f"{x['eps_in']:.4f}",
-                                    "RZ": f"u_t {u_t:.5g} m/s, Re_t {re_t:.3g}, n {richardson_zaki_n(re_t):.3f}"}))
-    down = {x["u"]: x for x in lv if not x["up"] and x in [y for y in lv if y["dpA_W"] < PACKED]}
+                                    "RZ": f"u_t {u_t:.5g} m/s, Re_t {re_t:.3g}, n {richardson_zaki_n(re_t):.3f}",
+                                    "Yin & Koch": f"U = {k_yk:.3f} u_t eps^{n_yk:.2f}: eps {eps_yk:.4f} (ours "
+                                    f"{100 * (x['eps_bed'] / eps_yk - 1):+.1f} %)",
+                                    "channel": f"{x['channel']:.1f}"}))
+    down = {x["u"]: x for x in lv if not x["up"] and x["u"] < u_mf}
     pairs = [(x, down[x["u"]]) for x in up_packed if x["u"] in down]
     if pairs:
         ratio = statistics.fmean(b["dp"] / a["dp"] for a, b in pairs)

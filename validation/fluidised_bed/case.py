@@ -18,8 +18,9 @@ Quantities (evaluate() in analysis.py):
   - packed-bed permeability: mu U / G of the ascending packed levels, G the least-squares pressure gradient over
     the bed's interior planes (one diameter from the distributor and from the bed top), against Kozeny-Carman at
     the same planes' lattice voidage (Ergun's viscous term, 150 instead of 180, in the notes).
-  - u_mf: where the Darcy line through the ascending packed levels' dP meets the plateau, against Ergun's u_mf at
-    the bed's voidage eps = 1 - N V / (A H) at the last packed level, H = 2 (median height - distributor).
+  - u_mf: where the Darcy line through the ascending packed levels' dP reaches the buoyant weight per area (the
+    definition of Ergun's u_mf; the notes give it at the measured plateau too), against Ergun's u_mf at the bed's
+    voidage eps = 1 - N V / (A H) at the last packed level, H = 2 (median height - distributor).
   - bed voidage at each ascending fluidised level against Richardson & Zaki's fluidisation form U = u_t eps^n
     (d/D = 0; u_t the unbounded terminal velocity from Schiller & Naumann, n(Re_t) as printed).
   - recorded: the hysteresis (descending packed levels' dP over the ascending ones' at the same U, and their
