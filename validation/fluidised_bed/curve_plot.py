@@ -11,6 +11,16 @@ def _curve_runs(records):
     return [r for r in records if r["quantity"] == C.PLATEAU and "_levels" in r["extra"]]
 
 
+def _onset(up):
+    """The last ascending level before the first whose dP carries 0.8 of the weight (analysis.py's packed levels)."""
+    onset = up[0]
+    for x in up:
+        if x["dpA_W"] >= 0.8:
+            break
+        onset = x
+    return onset
+
+
 def figure(records, out_dir):
     runs = _curve_runs(records)
     if not runs:
@@ -29,7 +39,7 @@ def figure(records, out_dir):
         lv = r["extra"]["_levels"]
         w_a = lv[0]["dp"] / lv[0]["dpA_W"]  # the buoyant weight per area
         up = [x for x in lv if x["up"]]
-        down = [x for x in lv if not x["up"]]
+        down = up[-1:] + [x for x in lv if not x["up"]]  # from the top level
         label = r["name"]
         ax.plot([x["u"] * 1e3 for x in up], [x["dp"] for x in up], "o-", color="C0", label=f"{label}: U up")
         ax.plot([x["u"] * 1e3 for x in down], [x["dp"] for x in down], "s--", mfc="none", color="C3",
@@ -37,7 +47,7 @@ def figure(records, out_dir):
         bx.plot([x["u"] * 1e3 for x in up], [x["eps_bed"] for x in up], "o-", color="C0", label=f"{label}: U up")
         bx.plot([x["u"] * 1e3 for x in down], [x["eps_bed"] for x in down], "s--", mfc="none", color="C3",
                 label=f"{label}: U down")
-        onset = [x for x in up if x["dpA_W"] < 0.8][-1]
+        onset = _onset(up)
         eps, h = onset["eps_bed"], 2 * (onset["z50"] - C.Z_D)
         umax = max(x["u"] for x in lv)
         us = [umax * i / 100 for i in range(101)]
