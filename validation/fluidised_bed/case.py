@@ -13,9 +13,11 @@ restart checkpoint; its bc may change at a restart, not during a run).
     zlo  velocity inlet U           pressure gradient and solid fraction of the bed's interior
 
 Quantities (evaluate() in analysis.py):
-  - plateau dP A / W: the fluidised levels' mean pressure drop times the cross-section over the bed's buoyant weight
-    W = N (rho_p - rho_f) V g: 1 when the fluid carries the whole bed (the force balance of the column).
-  - packed-bed permeability: mu U / G of the ascending packed levels, G the least-squares pressure gradient over
+  - plateau dP A / W: the fluidised levels' (U >= 1.2 u_mf, up and down) mean pressure drop times the cross-section
+    over the bed's buoyant weight W = N (rho_p - rho_f) V g: 1 when the fluid carries the whole bed (the force
+    balance of the column); per level in the notes, with the channel diagnostic (analysis.channel_ratio).
+  - packed-bed permeability: mu U / G of the ascending packed levels (those before the first level whose dP
+    carries 0.8 of the weight), G the least-squares pressure gradient over
     the bed's interior planes (one diameter from the distributor and from the bed top), against Kozeny-Carman at
     the same planes' lattice voidage (Ergun's viscous term, 150 instead of 180, in the notes).
   - u_mf: where the Darcy line through the ascending packed levels' dP reaches the buoyant weight per area (the
@@ -26,10 +28,11 @@ Quantities (evaluate() in analysis.py):
   - recorded: the hysteresis (descending packed levels' dP over the ascending ones' at the same U, and their
     voidages), the bottom layer's rise (its mean height over its start, in d), the hydrodynamic force over W.
 The lattice pressure drop of the bed is (rho_p/rho_f - 1)(1 - eps) g H ~ 0.009 in lattice units (the fix's bed load
-check, below its warning 0.01): the density under the bed rises by ~3 %; Mach stays below 0.05. Each level starts
-with the previous level's fluid: the inlet's step launches a pressure wave that rocks the bed (period ~600 LBM steps
-here), and the column's compressibility sets the packed bed's pressure with a time constant ~3 nu L L_up / k ~ 600
-steps: each level runs 4000 steps (6000 at the top) and is averaged over its last 2400 (four periods).
+check, below its warning 0.01): the density under the bed rises by ~3 %; Mach 0.05 up to 2 u_mf, 0.11 at 4. Each
+level starts
+with the previous level's fluid: the inlet's step launches a pressure wave that rocks the bed (period ~600 LBM
+steps here), and the column's compressibility sets the packed bed's pressure with a time constant ~3 nu L L_up / k
+~ 500 steps: each level runs 4000 steps (6000 at the top) and is averaged over its last 2400 (four periods).
 """
 from validation.drag_references import schiller_naumann, sphere_drag, terminal_velocity
 
@@ -46,15 +49,16 @@ REFERENCE = ("Plateau: the bed's buoyant weight per area, N (rho_p - rho_f) V g 
 THESIS = {}
 ADVICE = ("method mem runs a bed of 150 free spheres (rho' 2, tau 0.55, d = 8) in contact stably through 12 velocity "
           "levels (Mach <= 0.11). Packed (5 d x 5 d, 150 spheres, lattice eps 0.383 inside): k +12.5 % from "
-          "Kozeny-Carman (Ergun's 150: -6 %), linear in U to 0.8 u_mf; u_mf 0.98 mm/s, -11.6 % from Ergun's at the bed's "
-          "eps 0.414 (+17 % at the interior eps 0.383: the eps definition decides the sign). Fluidised: dP A / W = "
-          "0.998 / 0.990 at 1.3 / 2 u_mf, the bottom layer lifts (up to 0.7 d) and the bed expands 20 % more than "
+          "Kozeny-Carman (Ergun's 150: -6 %), linear in U to 0.8 u_mf; u_mf 0.98 mm/s, -11.6 % from Ergun's at the "
+          "bed's eps 0.414 (+17 % at the interior eps 0.383: the eps definition decides the sign). Fluidised: "
+          "dP A / W = 0.998 / 0.990 at 1.3 / 2 u_mf, the bottom layer lifts (up to 0.7 d) and the bed expands 20 % more than "
           "Richardson & Zaki (k = 1, n 3.34) predict, 6-10 % more than Yin & Koch's resolved-suspension fit; then "
           "at 3 and 4 u_mf the flow opens a channel (the fastest column 6-8x the mean velocity) and part of the bed "
           "rests on the distributor: dP A / W 0.93 / 0.77, and 0.69 / 0.65 on the way back down at 2 / 1.3 u_mf "
           "(the channel stays); the defluidised bed is looser (eps 0.47-0.48 for 0.414) and its dP 22 % lower "
-          "(hysteresis). The plateau and expansion assertions fail on that: a 5 d periodic column channels; not yet "
-          "known whether a wider column, less friction or lubrication keep it homogeneous.")
+          "(hysteresis). The plateau and expansion assertions fail on that: a 5 d periodic column channels (started at "
+          "4 u_mf from the packed bed it expands homogeneously for ~7000 steps, then channels too); not yet known "
+          "whether a wider column, less friction or lubrication keep it homogeneous.")
 
 DX, DT = 1e-3, 1e-3  # m, s: a lattice velocity is 1 m/s, a lattice pressure 1000 Pa
 RHO_F, RHO_P = 1000.0, 2000.0
