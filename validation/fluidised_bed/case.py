@@ -35,6 +35,7 @@ steps here), and the column's compressibility sets the packed bed's pressure wit
 ~ 500 steps: each level runs 4000 steps (6000 at the top) and is averaged over its last 2400 (four periods).
 """
 from validation.drag_references import schiller_naumann, sphere_drag, terminal_velocity
+from validation.packed_bed.case import staircase_bias
 
 TITLE = "liquid-fluidised bed, velocity stepped up and down through u_mf: dP, u_mf, expansion (liggghts-lbm, mem)"
 DESCRIPTION = ("N spheres d = 8 cells, rho_p = 2 rho_f, poured onto a distributor 1 d above a velocity inlet, periodic "
@@ -138,13 +139,6 @@ VOIDAGE = "bed voidage at U = "  # + the level's velocity
 RECORDED = ("hysteresis", "bottom layer")
 
 
-def _staircase_bias(eps, d):
-    """MEM's staircase: the largest relative excess of a bed's permeability over the smooth spheres' (derived in
-    validation/packed_bed/case.py: 1.5 / (8 R_h^2), R_h = eps d / (6 (1 - eps)) the hydraulic radius in cells)."""
-    r_h = eps * d / (6 * (1 - eps))
-    return 1.5 / (8 * r_h ** 2)
-
-
 def tolerance(run, mode, quantity):
     st = run["settings"]
     if quantity in (PLATEAU, FORCE):
@@ -163,7 +157,7 @@ def tolerance(run, mode, quantity):
         # step over the window's start (the compressibility time constant) lowers G: the band's top widened by
         # that in quick (a 2500-step level from rest), by 1 % in medium (4000 steps)
         rise = 0.07 if mode == "quick" else 0.01
-        hi = 0.15 + _staircase_bias(st["eps_nominal"], st["d"]) + rise
+        hi = 0.15 + staircase_bias(st["eps_nominal"], st["d"]) + rise
         return (-0.15, round(hi, 3)), "-0.15 ... 0.15 (KC's scatter) + 1.5 / (8 R_h^2) (MEM staircase, packed_bed) " \
             f"+ {rise} (pressure still settling)"
     if quantity == U_MF:
