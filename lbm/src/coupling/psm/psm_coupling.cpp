@@ -76,18 +76,21 @@ void PsmCoupling::map(const LocalGrid& grid, double tau) {
   if (bodies) map_bodies(grid);
   if (templates) map_templates(grid);
   cover_.resize(covered_);
+  cover_eps_.resize(covered_);
   covered_index_.resize(covered_);
 
   // Weights: the total fraction is capped at 1 and weighted once, B(eps_total); each particle gets the share of
   // its own fraction, so overlapping particles split the cell's force by coverage.
-  for (CellCoverage& cc : cover_) {
+  for (std::size_t s = 0; s < cover_.size(); ++s) {
+    CellCoverage& cc = cover_[s];
+    CellFractions& e = cover_eps_[s];
     double sum = 0;
-    for (int m = 0; m < cc.count; ++m) sum += cc.eps[m];
+    for (int m = 0; m < cc.count; ++m) sum += e[m];
     const double eps = std::min(1.0, sum);
     if (sum > 1.0)
-      for (int m = 0; m < cc.count; ++m) cc.eps[m] /= sum;
+      for (int m = 0; m < cc.count; ++m) e[m] /= sum;
     const double B = psm_weight(options_.weighting, eps, tau);
-    for (int m = 0; m < cc.count; ++m) cc.B[m] = B * cc.eps[m] / eps;  // the eps[m] now sum to eps
+    for (int m = 0; m < cc.count; ++m) cc.B[m] = B * e[m] / eps;  // the e[m] now sum to eps
   }
   view_ = {slot_.data(), cover_.data(), particles_.data(), ft_.data()};
   map_seconds_ += MPI_Wtime() - t0;
@@ -105,6 +108,7 @@ void PsmCoupling::add_coverage(const LocalGrid& grid, int gx, int gy, int gz, in
     s = static_cast<std::int32_t>(covered_);
     if (covered_ == cover_.size()) {
       cover_.emplace_back();
+      cover_eps_.emplace_back();
       covered_index_.emplace_back();
     }
     CellCoverage& fresh = cover_[covered_];
@@ -114,26 +118,28 @@ void PsmCoupling::add_coverage(const LocalGrid& grid, int gx, int gy, int gz, in
     ++covered_;
   }
   CellCoverage& cc = cover_[s];
+  CellFractions& e = cover_eps_[s];
   if (cc.count < kMaxParticlesPerCell) {
     cc.particle[cc.count] = n;
-    cc.eps[cc.count] = eps;
+    e[cc.count] = eps;
     ++cc.count;
   } else {  // keep the largest fractions
-    const int m = static_cast<int>(std::min_element(cc.eps.begin(), cc.eps.end()) - cc.eps.begin());
-    if (eps > cc.eps[m]) {
+    const int m = static_cast<int>(std::min_element(e.begin(), e.end()) - e.begin());
+    if (eps > e[m]) {
       cc.particle[m] = n;
-      cc.eps[m] = eps;
+      e[m] = eps;
     }
   }
 }
 
 std::vector<double> PsmCoupling::solid_fraction(const LocalGrid& grid) const {
   std::vector<double> eps(grid.interior_cells(), 0.0);
-  for (const CellCoverage& cc : cover_) {
+  for (std::size_t k = 0; k < cover_.size(); ++k) {
+    const CellCoverage& cc = cover_[k];
     Int3 c{};
     if (!interior_cell(grid, cc, c)) continue;
     double s = 0;
-    for (int m = 0; m < cc.count; ++m) s += cc.eps[m];
+    for (int m = 0; m < cc.count; ++m) s += cover_eps_[k][m];
     eps[grid.interior_index(c[0], c[1], c[2])] = std::min(1.0, s);
   }
   return eps;
@@ -141,14 +147,16 @@ std::vector<double> PsmCoupling::solid_fraction(const LocalGrid& grid) const {
 
 std::vector<double> PsmCoupling::solid_moments(const LocalGrid& grid) const {
   std::vector<double> vm(4 * particles_.size(), 0.0);
-  for (const CellCoverage& cc : cover_) {
+  for (std::size_t k = 0; k < cover_.size(); ++k) {
+    const CellCoverage& cc = cover_[k];
     Int3 c{};
     if (!interior_cell(grid, cc, c)) continue;
     for (int m = 0; m < cc.count; ++m) {
       const int n = cc.particle[m];
+      const double e = cover_eps_[k][m];
       double* out = &vm[4 * n];
-      out[0] += cc.eps[m];
-      for (int d = 0; d < 3; ++d) out[1 + d] += cc.eps[m] * (cc.centre[d] - particles_[n].x[d]);
+      out[0] += e;
+      for (int d = 0; d < 3; ++d) out[1 + d] += e * (cc.centre[d] - particles_[n].x[d]);
     }
   }
   return vm;

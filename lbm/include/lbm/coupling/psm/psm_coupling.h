@@ -59,13 +59,15 @@ struct PsmOptions {
   int subcells = 8;
 };
 
-// A cell covered by particles: at most kMaxParticlesPerCell of them (the largest fractions are kept).
+// A cell covered by particles: at most kMaxParticlesPerCell of them (the largest fractions are kept). What the
+// sweep reads of it; the fractions the weights came from are kept beside it (PsmCoupling::cover_eps_), so that the
+// sweep loads 80 bytes per covered cell instead of 112.
 inline constexpr int kMaxParticlesPerCell = 4;
+using CellFractions = std::array<double, kMaxParticlesPerCell>;  // solid fraction of each particle (total <= 1)
 struct CellCoverage {
   std::array<double, 3> centre{};                 // global cell centre [cells]
   int count = 0;
   std::array<int, kMaxParticlesPerCell> particle{};  // indices into the particle list
-  std::array<double, kMaxParticlesPerCell> eps{};    // solid fraction of each (total capped at 1)
   std::array<double, kMaxParticlesPerCell> B{};      // weight of each: B(eps_total, tau) * eps_n / eps_total
 };
 
@@ -112,6 +114,7 @@ class PsmCoupling : public ParticleCoupling {
   PsmView view_;  // handed to the sweeps by make_sweeps, refreshed by map
   std::vector<std::int32_t> slot_;
   std::vector<CellCoverage> cover_;
+  std::vector<CellFractions> cover_eps_;     // the fractions of each entry of cover_
   std::vector<std::int32_t> covered_index_;  // padded index of each cell in cover_
   std::size_t covered_ = 0;                  // entries of cover_ entered so far while mapping
   std::size_t mapped_cells_ = 0;  // padded size of the grid slot_ was built for
