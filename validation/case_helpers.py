@@ -46,6 +46,21 @@ def pseudo_run(base, value, used, name, series, quantity, settings):
             "from_runs": [r["name"] for r in used]}
 
 
+def parity_row_interval(steps):
+    """Steps between the thermo rows (and the fix's diagnostics) of a run of `steps` steps read by
+    parity_averaged_flow: about a twentieth of the run, odd, so that successive rows alternate between even and
+    odd steps."""
+    return steps // 20 // 2 * 2 + 1
+
+
+def steady_mean(values):
+    """The mean of the last fifth of a series, and its drift: that mean over the mean of the fifth before, - 1."""
+    m = len(values)
+    last = sum(values[4 * m // 5:]) / len(values[4 * m // 5:])
+    before = values[3 * m // 5:4 * m // 5]
+    return last, last / (sum(before) / len(before)) - 1
+
+
 def parity_averaged_flow(rows, every, mass):
     """Superficial velocity U per thermo row pair of a body-force-driven run whose thermo rows are (step, lbm steps,
     Mach, drag, fluid momentum) every `every` (odd) steps: the fluid momentum over `mass` (rho V_box), averaged

@@ -15,10 +15,11 @@ rho and kinematic viscosity nu, particle density rho_p, gravity g; SI or lattice
 import math
 
 from validation.hindered_settling.hindrance import richardson_zaki_n
+from validation.packed_bed.case import kozeny_carman
 
 
 def kozeny_carman_gradient(u, eps, d, nu, rho):
-    return 180.0 * rho * nu * u * (1 - eps) ** 2 / (eps ** 3 * d ** 2)
+    return rho * nu * u / kozeny_carman(eps, d)  # Darcy with Kozeny-Carman's permeability
 
 
 def ergun_gradient(u, eps, d, nu, rho):

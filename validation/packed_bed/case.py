@@ -42,7 +42,7 @@ import re
 import h5py
 import numpy as np
 
-from validation.case_helpers import parity_averaged_flow, pseudo_run
+from validation.case_helpers import parity_averaged_flow, parity_row_interval, pseudo_run, steady_mean
 from validation.couplings import couplings
 from validation.liggghts_log import thermo_rows
 
@@ -120,7 +120,7 @@ def _run(bed, n, variant=None):
     f = G / eps_nominal  # the body force acts on the fluid's share of the volume
     extra = "".join(f"{k} {v} " for k, v in s.items() if k not in ("tau", "weighting", "method"))
     flow = FLOW.format(dt=dt, dx=dx, nu=NU, rho=RHO, f=f, method=s["method"], weighting=s["weighting"],
-                       diag=_every(steps), steps=steps, every=_every(steps), extra=extra)
+                       diag=parity_row_interval(steps), steps=steps, every=parity_row_interval(steps), extra=extra)
     params = dict(d_mm=D * 1e3, radius=D / 2, n_insert=200, friction=friction, delete_fraction=deleted,
                   z_lo=1.5 * D, z_hi=5.5 * D, dx=f"{dx:.10g}", cells_per_d=n, tau=s["tau"], lx=4 * D, lz_pour=0.15,
                   seed=32452867, pour_steps=12000,
@@ -269,12 +269,6 @@ def _thermo(work):
         return thermo_rows(f.read(), 5, marker="lb[6]")  # the flow run's block (its header names f_lb[6])
 
 
-def _every(steps):
-    """The fix's diagnostics and the thermo rows every this many steps: odd, so that successive rows alternate
-    between even and odd steps (see case_helpers.parity_averaged_flow)."""
-    return steps // 20 // 2 * 2 + 1
-
-
 def _flow_dt(tau, n):
     dx = D / n
     return (tau - 0.5) * dx * dx / (3 * NU)
@@ -283,11 +277,8 @@ def _flow_dt(tau, n):
 def evaluate(run, work):
     rows = _thermo(work)[1:]  # the first row is the set-up (no flow yet)
     V = (4 * D) ** 3
-    U, drag = parity_averaged_flow(rows, _every(run["params"]["steps"]), RHO * V)
-    U = np.array(U)
-    m = len(U)
-    u_last = U[4 * m // 5:].mean()
-    drift = u_last / U[3 * m // 5:4 * m // 5].mean() - 1
+    U, drag = parity_averaged_flow(rows, parity_row_interval(run["params"]["steps"]), RHO * V)
+    u_last, drift = steady_mean(U)
     f_body = run["params"]["body_force"]
     G = f_body  # see the module doc
     k = RHO * NU * u_last / G

@@ -81,5 +81,6 @@ def main(argv):
             for b in ("eps0.36", "eps0.40"):
                 print(line(f"{v} bed {b} d {size}", [bed_error(v, b, size, t) for t in taus]), flush=True)
 
+
 if __name__ == "__main__":
     main(sys.argv[1:])

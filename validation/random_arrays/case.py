@@ -27,7 +27,7 @@ import math
 
 import numpy as np
 
-from validation.case_helpers import parity_averaged_flow
+from validation.case_helpers import parity_averaged_flow, parity_row_interval, steady_mean
 from validation.couplings import couplings
 from validation.hindered_settling.placement import random_sequential_addition, solid_fraction, sphere_count
 from validation.liggghts_log import thermo_rows
@@ -77,10 +77,6 @@ def _box(phi):
     return round((N_SPHERES * math.pi / 6 * D_CELLS ** 3 / phi) ** (1 / 3))
 
 
-def _every(steps):
-    return steps // 20 // 2 * 2 + 1  # odd: successive rows alternate in parity (parity_averaged_flow)
-
-
 def _run(phi_target, coupling, seed):
     L = _box(phi_target)
     n = sphere_count(phi_target, D_CELLS, L)
@@ -100,7 +96,7 @@ def _run(phi_target, coupling, seed):
     params = dict(n=n, cells_per_d=D_CELLS, length=f"{L * DX:.9g}", skin=f"{0.1 * D_CELLS * DX:.6g}",
                   dt=f"{1e-3:.9g}", atoms=atoms, diameter=f"{D_CELLS * DX:.9g}", dx=f"{DX:.9g}",
                   nu=f"{NU_LAT * 1e-3:.9g}", rho=RHO, method=s["method"], weighting=s["weighting"],
-                  f=f"{f * RHO * DX / 1e-6:.9g}", every=_every(steps), extra=extra, steps=steps, phi=phi, box=L)
+                  f=f"{f * RHO * DX / 1e-6:.9g}", every=parity_row_interval(steps), extra=extra, steps=steps, phi=phi, box=L)
     return dict(name=f"phi{phi_target}_{coupling}_s{seed}", series=f"phi {phi_target} {coupling}",
                 program="liggghts-lbm", template="array.in", params=params, size=(L, L, L), ranks=2,
                 settings=dict(phi=round(phi, 4), d=D_CELLS, tau=TAU, Re=RE_TARGET, coupling=coupling, seed=seed,
@@ -130,10 +126,7 @@ def evaluate(run, work):
         rows = thermo_rows(fh.read(), 5, marker="lb[6]")[1:]
     L = p["box"]
     U, drag = parity_averaged_flow(rows, p["every"], RHO * (L * DX) ** 3)
-    U = np.array(U)
-    m = len(U)
-    u_last = U[4 * m // 5:].mean()
-    drift = u_last / U[3 * m // 5:4 * m // 5].mean() - 1
+    u_last, drift = steady_mean(U)
     f = float(p["f"])
     nu = float(p["nu"])
     k = RHO * nu * u_last / f  # [m^2]
