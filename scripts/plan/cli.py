@@ -50,6 +50,8 @@ def parse(argv):
     ap.add_argument("--bed", action="store_true", help="the fluid carries the particles' buoyant weight (a packed "
                     "or fluidised bed, a closed column; gravity along z): tau is lowered until the bed's pressure "
                     "drop on the lattice is at most %g (fix lbm_couple's warning level)" % lattice.BED_LOAD_WARN)
+    ap.add_argument("--method", choices=("psm", "mem"), help="fix lbm_couple method whose measured cost is used "
+                    "(default psm; mem with --bed, the coupling for beds of free particles)")
     ap.add_argument("--target", type=positive, default=0.05, help="target error for the recommendation (0.05)")
     ap.add_argument("--case", help="validation case for the expected error (default: a sphere case)")
     ap.add_argument("--throughput", help="measured throughput JSON (default: scripts/plan/throughput.json, this "
@@ -60,6 +62,8 @@ def parse(argv):
         ap.error("give --velocity or --re, not both")
     if a.particles < 0 or a.ranks < 1:
         ap.error("--particles must be >= 0 and --ranks >= 1")
+    if a.method is None:
+        a.method = "mem" if a.bed else "psm"
     if a.tau is not None and a.tau <= 0.5:
         ap.error("--tau must be above 1/2 (the viscosity is c_s^2 (tau - 1/2))")
     return a
@@ -91,13 +95,13 @@ def plan_row(a, d_cells, u, model, rates):
     lat = lattice.lattice_for(d_cells, a.diameter, a.nu, u, a.domain, a.max_mach, a.tau_max, a.tau,
                               bed_pressure(a) if a.bed else None)
     cells = math.prod(lat.shape)
-    covered = a.particles * cost.covered_cells_per_sphere(d_cells)
+    covered = a.particles * cost.covered_cells_per_sphere(d_cells, method=a.method)
     procs = cost.best_procs(lat.shape, a.ranks)
     row = dict(d=d_cells, lat=lat, cells=cells, procs=procs, memory=cost.memory_bytes(lat.shape, procs, covered))
     row["cell_re"] = u * lat.dx / a.nu
     row["coupling"] = lattice.dem_ratio(lat.dt, a.dem_dt) if a.dem_dt else None
     row["steps"] = math.ceil(a.time / lat.dt) if a.time else None
-    row["seconds"] = cost.wall_seconds(cells, covered, row["steps"], *rates[:2]) if row["steps"] else None
+    row["seconds"] = cost.wall_seconds(cells, covered, a.particles, row["steps"], *rates[:3]) if row["steps"] else None
     row["error"], inside = model.error(d_cells) if model else (None, False)
     warn = []
     if d_cells < MIN_CELLS_PER_D:
@@ -137,7 +141,7 @@ def main(argv=None):
             if a.case:
                 raise
             print("lbm-plan: no expected error: %s" % e)
-        rates = cost.rates(cost.load_throughput(a.throughput), a.ranks, a.kernel)
+        rates = cost.rates(cost.load_throughput(a.throughput), a.ranks, a.kernel, a.method)
     except (OSError, ValueError, KeyError) as e:
         print("lbm-plan: error: %s" % e, file=sys.stderr)
         return 2
@@ -150,12 +154,14 @@ def main(argv=None):
     if a.bed:
         print("bed: the particles' buoyant weight over the box cross-section normal to z needs %.4g Pa; tau is "
               "chosen so that it is at most %g on the lattice" % (bed_pressure(a)[0], lattice.BED_LOAD_WARN))
-        print("bed coupling: give fix lbm_couple 'solid_operator bounce_back weighting B3' (PSM, for fixed beds "
-              "only: +12 ... +21 %% from Kozeny-Carman at d = 8, -8 ... +7 %% at d = 12, within 3 %% over tau "
-              "0.6-1.0; a free sphere of density ratio 1.14 went unstable with it) or 'method mem' (-2 ... +14 %% "
-              "at d = 8); the default noble/B2 makes a bed 2-3x too permeable")
-    print("wall time: %s kernel at %.1f M cell updates/s, covered cells at %.1f M/s%s" %
-          (a.kernel, rates[0] / 1e6, rates[1] / 1e6, " (%s)" % rates[2] if rates[2] else ""))
+        print("bed coupling: 'method mem' for free particles (-2 ... +14 % from Kozeny-Carman at d = 8; the "
+              "wall time below is mem's), or 'solid_operator bounce_back weighting B3' for held ones (PSM: +12 ... "
+              "+21 % at d = 8, -8 ... +7 % at d = 12, within 3 % over tau 0.6-1.0; unstable with free particles "
+              "whose cells it covers mostly, at any density ratio); the default noble/B2 makes a bed 2-3x too "
+              "permeable")
+    per_particle = ", particles at %.3g k/s" % (rates[2] / 1e3) if math.isfinite(rates[2]) else ""
+    print("wall time: %s kernel at %.1f M cell updates/s, method %s: covered cells at %.1f M/s%s%s" %
+          (a.kernel, rates[0] / 1e6, a.method, rates[1] / 1e6, per_particle, " (%s)" % rates[3] if rates[3] else ""))
     head = ["d/dx", "dx [m]", "tau", "dt_LB [s]", "Ma", "DEM coupling", "lattice", "memory", "error", "LBM steps",
             "wall time"]
     rows = [plan_row(a, d, u, model, rates) for d in a.cells]

@@ -1,9 +1,13 @@
 """Memory and wall time of a coupled run, from the lattice size and measured throughput.
 
-Time per LBM step = cells / R_fluid + covered cells / R_covered, both from measurements on the machine
-(throughput.json, written from scripts/bench and scripts/bench-couple): R_fluid is the particle-free sweep's
-cell-update rate, R_covered the rate of the extra work per particle-covered cell (mapping, solid operator, force
-sums), from the coupled benchmark: 1/R_covered = (1/MLUPS_with - 1/MLUPS_without) * cells / covered.
+Time per LBM step = cells / R_fluid + covered cells / R_covered + particles / R_particle, all from measurements
+on the machine (throughput.json, written by scripts/bench-couple --throughput): R_fluid is the particle-free sweep's
+cell-update rate; the coupling's extra time per LBM step, E = cells (1/MLUPS_with - 1/MLUPS_without), is measured
+in coupled benchmark scenes that differ in covered cells per particle (a suspension of 8-cell spheres, a bed of
+8-cell spheres at solid fraction 0.5, 10 648 spheres of 5 cells) and split by least squares into a part per covered
+cell (mapping, solid operator, force sums) and a part per particle (gathering, per-sphere set-up, forces),
+E = covered / R_covered + particles / R_particle, per method (psm covers the cells a sphere cuts, mem the cells
+whose centre it holds).
 """
 import json
 import math
@@ -19,11 +23,14 @@ BYTES_PER_CELL = 19 * 8 + 1 + 4
 BYTES_PER_COVERED_CELL = 112
 
 
-def covered_cells_per_sphere(d_cells, subcells=8):
+def covered_cells_per_sphere(d_cells, subcells=8, method="psm"):
     """Cells with at least one of the n^3 sub-cell sample points inside a sphere of d_cells: the sphere grown by
     the cube spanned by the sample points (side a = (n-1)/n), by Steiner's formula
     V = a^3 + 6 a^2 r + 3 pi a r^2 + 4/3 pi r^3. (For d = 8, n = 8: 419.1; the coupled benchmark counted
-    419 062 covered cells for 1000 such spheres.)"""
+    419 062 covered cells for 1000 such spheres.) method mem: the cells whose centre lies inside, the sphere's
+    volume on average."""
+    if method == "mem":
+        return math.pi / 6 * d_cells ** 3
     a = (subcells - 1) / subcells if subcells > 0 else 1.0
     r = d_cells / 2
     return a ** 3 + 6 * a * a * r + 3 * math.pi * a * r * r + 4 / 3 * math.pi * r ** 3
@@ -61,28 +68,50 @@ def load_throughput(path=None):
         return json.load(f)
 
 
-def rates(throughput, ranks, kernel="trt"):
-    """(R_fluid, R_covered) in cell updates per second for `ranks` ranks, and a note when extrapolated.
-    Beyond the largest measured rank count the per-rank rate of that count is scaled linearly (ideal weak
-    scaling: an upper bound on the speed)."""
+def coupled_split(entries):
+    """(seconds per covered cell, seconds per particle) per LBM step on the entries' ranks: the least-squares split
+    of the extra time E = covered c + particles p over the scenes (p = 0 from a single scene or when the fit gives
+    p < 0: all of the extra time is then put on the covered cells)."""
+    rows = [(e["covered_cells"], e.get("particles", 0),
+             (1 / e["mlups_with_particles"] - 1 / e["mlups_without_particles"]) * e["cells"] * 1e-6) for e in entries]
+    n_cc = sum(c * c for c, _, _ in rows)
+    n_pp = sum(q * q for _, q, _ in rows)
+    n_cp = sum(c * q for c, q, _ in rows)
+    det = n_cc * n_pp - n_cp * n_cp
+    if len(rows) >= 2 and det > 1e-12 * n_cc * n_pp:
+        c = (n_pp * sum(c * e for c, _, e in rows) - n_cp * sum(q * e for _, q, e in rows)) / det
+        p = (n_cc * sum(q * e for _, q, e in rows) - n_cp * sum(c * e for c, _, e in rows)) / det
+        if c > 0 and p >= 0:
+            return c, p
+    return sum(c * e for c, _, e in rows) / n_cc, 0.0
+
+
+def rates(throughput, ranks, kernel="trt", method="psm"):
+    """(R_fluid, R_covered, R_particle, note): cell updates, covered-cell updates and particle updates per second
+    for `ranks` ranks (R_particle inf when the per-particle cost is not resolved by the measurements), and a note
+    when extrapolated or when the method's own figures are missing. Beyond the largest measured rank count the
+    per-rank rate of that count is scaled linearly (ideal weak scaling: an upper bound on the speed)."""
     fluid = {r["ranks"]: r["mlups"] for r in throughput["fluid"] if r["kernel"] == kernel}
     if not fluid:
         raise ValueError("throughput file has no fluid figure for kernel %s" % kernel)
-    coupled = {r["ranks"]: r for r in throughput["coupled"]}
-    note = ""
-    known = sorted(set(fluid) & set(coupled))
+    notes = []
+    coupled = [r for r in throughput["coupled"] if r.get("method", "psm") == method]
+    if not coupled:
+        notes.append("no coupled figure for method %s: psm's used" % method)
+        coupled = [r for r in throughput["coupled"] if r.get("method", "psm") == "psm"]
+    known = sorted(set(fluid) & {r["ranks"] for r in coupled})
     if not known:
         raise ValueError("throughput file needs fluid and coupled figures for the same rank count")
     below = [r for r in known if r <= ranks]
     base = max(below) if below else min(known)
     if base != ranks:
-        note = "rates extrapolated from %d measured rank(s)" % base
-    c = coupled[base]
-    per_covered = (1 / c["mlups_with_particles"] - 1 / c["mlups_without_particles"]) * c["cells"] / c["covered_cells"]
+        notes.append("rates extrapolated from %d measured rank(s)" % base)
+    per_covered, per_particle = coupled_split([r for r in coupled if r["ranks"] == base])
     scale = ranks / base
     # The fluid sweep of another kernel scales with that kernel's rate; the coupling's share does not depend on it.
-    return fluid[base] * 1e6 * scale, scale / per_covered * 1e6, note
+    return (fluid[base] * 1e6 * scale, scale / per_covered, scale / per_particle if per_particle > 0 else math.inf,
+            "; ".join(notes))
 
 
-def wall_seconds(cells, covered, steps, rate_fluid, rate_covered):
-    return steps * (cells / rate_fluid + covered / rate_covered)
+def wall_seconds(cells, covered, particles, steps, rate_fluid, rate_covered, rate_particle=math.inf):
+    return steps * (cells / rate_fluid + covered / rate_covered + particles / rate_particle)

@@ -40,16 +40,45 @@ def test_rank_grid_splits_the_long_axis():
     assert math.prod(cost.best_procs((50, 70, 90), 12)) == 12
 
 
-def test_model_reproduces_the_benchmark_it_was_measured_on():
+def test_model_reproduces_the_benchmarks_it_was_measured_on():
     t = cost.load_throughput()
     for c in t["coupled"]:
-        fluid = [f for f in t["fluid"] if f["kernel"] == "trt" and f["ranks"] == c["ranks"]][0]
-        # the calibration uses the benchmark's own particle-free rate; the model's fluid rate is the pure sweep
+        # the calibration uses the benchmark's own particle-free rate; the model's fluid rate is the pure sweep. The
+        # split into covered cells and particles is a least-squares fit over the scenes: each scene within 15 %
         rf = c["mlups_without_particles"] * 1e6
-        _, rc, _ = cost.rates(t, c["ranks"])
-        seconds = cost.wall_seconds(c["cells"], c["covered_cells"], 100, rf, rc)
-        assert seconds == pytest.approx(100 * c["cells"] / (c["mlups_with_particles"] * 1e6), rel=1e-9)
-        assert fluid["mlups"] >= c["mlups_without_particles"]  # the benchmark's fluid has Guo forcing
+        _, rc, rp, _ = cost.rates(t, c["ranks"], method=c.get("method", "psm"))
+        seconds = cost.wall_seconds(c["cells"], c["covered_cells"], c.get("particles", 0), 100, rf, rc, rp)
+        assert seconds == pytest.approx(100 * c["cells"] / (c["mlups_with_particles"] * 1e6), rel=0.15)
+
+
+def _scene(cells, covered, particles, per_cell, per_covered, per_particle, ranks=1, method="psm"):
+    """A coupled benchmark entry whose extra time is exactly covered * per_covered + particles * per_particle."""
+    without = 1 / per_cell
+    extra = covered * per_covered + particles * per_particle
+    return dict(ranks=ranks, method=method, cells=cells, covered_cells=covered, particles=particles,
+                mlups_without_particles=without / 1e6, mlups_with_particles=cells / (cells / without + extra) / 1e6)
+
+
+def test_split_recovers_the_cost_per_covered_cell_and_per_particle():
+    scenes = [_scene(884736, 419062, 1000, 2e-8, 9e-8, 4e-5), _scene(512000, 408000, 1000, 2e-8, 9e-8, 4e-5),
+              _scene(2299968, 1500000, 10648, 2e-8, 9e-8, 4e-5)]
+    c, p = cost.coupled_split(scenes)
+    assert c == pytest.approx(9e-8, rel=1e-9) and p == pytest.approx(4e-5, rel=1e-9)
+    # one scene alone cannot tell the two apart: all of it on the covered cells, nothing lost
+    c1, p1 = cost.coupled_split(scenes[:1])
+    assert p1 == 0 and c1 * 419062 == pytest.approx(9e-8 * 419062 + 4e-5 * 1000, rel=1e-9)
+
+
+def test_rates_per_method_and_fallback():
+    t = dict(fluid=[dict(kernel="trt", ranks=1, mlups=40.0)],
+             coupled=[_scene(10 ** 6, 4 * 10 ** 5, 1000, 2.5e-8, 1e-7, 0, method="psm"),
+                      _scene(10 ** 6, 3 * 10 ** 5, 1000, 2.5e-8, 4e-7, 0, method="mem")])
+    assert cost.rates(t, 1, method="psm")[1] == pytest.approx(1e7)
+    assert cost.rates(t, 1, method="mem")[1] == pytest.approx(2.5e6)
+    rf, rc, rp, note = cost.rates(t, 4, method="psm")
+    assert rf == pytest.approx(160e6) and rc == pytest.approx(4e7) and "extrapolated" in note
+    t["coupled"] = t["coupled"][:1]
+    assert "psm's used" in cost.rates(t, 1, method="mem")[3]
 
 
 def test_memory_counts_every_rank_block():
