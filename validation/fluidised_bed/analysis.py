@@ -68,7 +68,7 @@ def levels(run, work):
     with open(os.path.join(work, "liggghts-lbm.log")) as f:
         rows = thermo_rows(f.read(), 9)  # step, lbm steps + 1, Mach, dP, z50, F_z, <v_z>, z_bottom, inlet flow
     count, area, window = p["count"], p["area"], p["window"]
-    weight = count * (C.RHO_P - C.RHO_F) * C.volume() * C.G
+    weight = count * (p["rho_p"] - C.RHO_F) * C.volume() * p["g_level"]
     out, end = [], 0
     for k, (u, steps) in enumerate(p["levels_exact"], start=1):
         start, end = end, end + steps

@@ -70,13 +70,16 @@ EVERY = 10  # DEM steps per LBM step: a Hertz contact (E 5e6 Pa) lasts ~10 DEM s
 Z_D = 8e-3  # the distributor, one diameter above the inlet
 SAMPLE = 100  # LBM steps per block mean and per profile row
 WINDOW = {"quick": 1200, "medium": 2400, "full": 2400}  # LBM steps averaged at the end of each level
-MATERIALS = """fix             m1 all property/global youngsModulus peratomtype 5.e6
+MATERIALS = """fix             m1 all property/global youngsModulus peratomtype {youngs}
 fix             m2 all property/global poissonsRatio peratomtype 0.45
 fix             m3 all property/global coefficientRestitution peratomtypepair 1 0.3
 fix             m4 all property/global coefficientFriction peratomtypepair 1 0.3
 pair_style      gran model hertz tangential history
 pair_coeff      * *
 timestep        {dem_dt:.9g}"""
+# The liquid bed's fluid, gravity and contacts; pour_g, pour_steps: the pour in vacuum before the first level.
+# validation/gas_bed runs the same column with a gas-like set (its own dict).
+LIQUID = dict(rho_p=RHO_P, tau=0.55, g=G, youngs="5.e6", pour_g=G, pour_steps=30000)
 UP = [2.5e-4, 5e-4, 7.5e-4, 1.25e-3, 2e-3, 3e-3, 4e-3]
 DOWN = [2e-3, 1.25e-3, 7.5e-4, 5e-4, 2.5e-4]
 # (name, column width in d, column height in cells, spheres, [(inlet velocity m/s, LBM steps), ...])
@@ -99,32 +102,39 @@ def terminal(rho_p=RHO_P):
     return u_t, u_t * D / NU
 
 
-def _levels(levels, planes, width_m, lz_m):
+def nu_of(phys):
+    return (phys["tau"] - 0.5) / 3 * DX * DX / DT
+
+
+def _levels(levels, planes, lz_m, phys):
     text = []
     with open(__file__.replace("case.py", "level.in")) as f:
         import string
         template = string.Template(f.read())
+    materials = MATERIALS.format(dem_dt=DT / EVERY, youngs=phys["youngs"])
     for i, (u, steps) in enumerate(levels, start=1):
         text.append(template.substitute(
-            level=i, previous=i - 1, u=f"{u:.9g}", steps=steps, materials=MATERIALS.format(dem_dt=DT / EVERY),
-            z_d=Z_D, g=G, dx=DX, nu=f"{NU:.10g}", dt=DT, every=EVERY, u_max=0.05, h1=Z_D / 2, h2=lz_m - 4 * DX,
+            level=i, previous=i - 1, u=f"{u:.9g}", steps=steps, materials=materials, z_d=Z_D, g=f"{phys['g']:.9g}",
+            dx=DX, nu=f"{nu_of(phys):.10g}", dt=DT, every=EVERY, u_max=0.05, h1=Z_D / 2, h2=lz_m - 4 * DX,
             sample=SAMPLE, planes=planes, every_out=SAMPLE * EVERY, nevery=5 * EVERY, nrepeat=SAMPLE // 5,
             dem_steps=steps * EVERY))
     return "\n".join(text)
 
 
-def _run(mode, name, width, planes, count, levels):
+def _run(mode, name, width, planes, count, levels, phys=LIQUID, template="bed.in"):
     lx, lz = width * D, planes * DX
-    params = dict(count=count, d_mm=D * 1e3, rho_p=RHO_P, z_d=Z_D, lx=f"{lx:.9g}", lz=f"{lz:.9g}", lz_pour=0.2,
-                  nu=f"{NU:.10g}", materials=MATERIALS.format(dem_dt=DT / EVERY), pour_lo=Z_D + 4 * DX,
-                  pour_hi=0.195, radius=D / 2, seed=32452867, g=G, pour_steps=30000, bottom_top=Z_D + D,
-                  levels=_levels(levels, planes, lx, lz), steps=sum(s for _, s in levels))
-    params.update(levels_exact=levels, window=WINDOW[mode], area=lx * lx, height=lz)
+    params = dict(count=count, d_mm=D * 1e3, rho_p=phys["rho_p"], z_d=Z_D, lx=f"{lx:.9g}", lz=f"{lz:.9g}",
+                  lz_pour=0.2, nu=f"{nu_of(phys):.10g}",
+                  materials=MATERIALS.format(dem_dt=DT / EVERY, youngs=phys["youngs"]), pour_lo=Z_D + 4 * DX,
+                  pour_hi=0.195, radius=D / 2, seed=32452867, g=f"{phys['pour_g']:.9g}",
+                  pour_steps=phys["pour_steps"], bottom_top=Z_D + D, levels=_levels(levels, planes, lz, phys),
+                  steps=sum(s for _, s in levels))
+    params.update(levels_exact=levels, window=WINDOW[mode], area=lx * lx, height=lz, g_level=phys["g"])
     n = round(width * D / DX)
-    settings = dict(d=8, width_d=width, N=count, tau=0.55, rho_ratio=RHO_P / RHO_F, method="mem",
+    settings = dict(d=8, width_d=width, N=count, tau=phys["tau"], rho_ratio=phys["rho_p"] / RHO_F, method="mem",
                     eps_nominal=0.40, levels=len(levels))
     return dict(name=name, series=f"{width} d x {width} d, {count} spheres", program="liggghts-lbm",
-                template="bed.in", params=params, size=(n, n, planes), ranks=1, settings=settings)
+                template=template, params=params, size=(n, n, planes), ranks=1, settings=settings)
 
 
 def runs(mode):
