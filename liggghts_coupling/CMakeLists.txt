@@ -30,7 +30,8 @@ add_library(liggghts_coupling_core STATIC
   core/plane_sums.cpp
   core/bed_profile.cpp
   core/bed_load.cpp
-  core/lubrication.cpp)
+  core/lubrication.cpp
+  core/load_balance.cpp)
 target_include_directories(liggghts_coupling_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(liggghts_coupling_core PUBLIC lbm)
 
@@ -51,7 +52,8 @@ add_executable(liggghts-lbm
   fix/multisphere_bodies.cpp
   fix/particle_template_sizes.cpp
   fix/template_poses.cpp
-  fix/bed_outputs.cpp)
+  fix/bed_outputs.cpp
+  fix/subdomain_cuts.cpp)
 target_include_directories(liggghts-lbm SYSTEM PRIVATE ${LIGGGHTS_INCLUDE_DIR})
 target_link_libraries(liggghts-lbm PRIVATE liggghts_coupling_core lbm ${LIGGGHTS_LIBRARY} MPI::MPI_CXX ${CMAKE_DL_LIBS})
 

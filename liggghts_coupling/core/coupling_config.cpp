@@ -14,7 +14,7 @@ namespace {
 const char* const kKeywords =
     "dx nu rho tau dt every substeps collision les method mode torque buoyancy bc body_force init init_velocity "
     "output u_max diagnostics solid_operator weighting subcells hydrodynamic_radius shape profile pressure_drop "
-    "bed_height lubrication lubrication_cutoff lubrication_min_gap";
+    "bed_height lubrication lubrication_cutoff lubrication_min_gap balance";
 bool is_keyword(const std::string& word) {
   std::istringstream names(kKeywords);
   std::string name;
@@ -172,6 +172,26 @@ void parse_profile(ArgReader& in, ProfileConfig& p) {
   p.file = in.word("profile", "a CSV file name after the bins");
 }
 
+// balance AXIS auto | f1 [f2 ...]: the fractions run up to the next keyword (their count, one less than the
+// processors along the axis, is checked against LIGGGHTS' grid at the first run).
+void parse_balance(ArgReader& in, BalanceConfig& b) {
+  const char* const axes[] = {"x", "y", "z"};
+  b.axis = in.choice("balance", "an axis (x, y or z)", axes);
+  const char* expects = "auto or the inner cuts as increasing fractions of the box length in (0, 1) after the axis";
+  const char* first = in.word("balance", expects);
+  if (std::string(first) == "auto") {
+    b.automatic = true;
+    return;
+  }
+  double last = 0;
+  for (const char* s = first;; s = in.word("balance", expects)) {
+    const std::optional<double> v = to_double(s);
+    if (!v || !(*v > last && *v < 1)) fail_value("balance", expects, s);
+    b.fractions.push_back(last = *v);
+    if (!in.peek() || is_keyword(in.peek())) break;
+  }
+}
+
 void parse_keyword(const std::string& kw, ArgReader& in, CouplingConfig& c) {
   const auto positive = [](double v) { return v > 0; };
 
@@ -250,6 +270,8 @@ void parse_keyword(const std::string& kw, ArgReader& in, CouplingConfig& c) {
     } while (in.peek() && !is_keyword(in.peek()));
   } else if (kw == "profile") {
     parse_profile(in, c.profile);
+  } else if (kw == "balance") {
+    parse_balance(in, c.balance);
   } else if (kw == "pressure_drop") {
     const auto any = [](double) { return true; };
     const char* expects = "2 heights along the flow axis (m above the box's lower face, lower first)";
@@ -299,6 +321,8 @@ CouplingConfig parse_coupling_args(int narg, const char* const* arg) {
   for (const char* kw : {"lubrication_cutoff", "lubrication_min_gap"})
     if (seen.count(kw) && !c.lubrication)
       throw CouplingError(std::string("keyword '") + kw + "' needs 'lubrication yes'");
+  if (c.balance.axis >= 0 && c.mode == Mode::none)
+    throw CouplingError("keyword 'balance': needs the fluid (mode two-way or one-way), not mode none");
   if (c.lubrication && c.mode == Mode::none)
     throw CouplingError("keyword 'lubrication': needs the fluid (mode two-way or one-way), not mode none");
   return c;

@@ -41,6 +41,14 @@ struct ProfileConfig {
   std::string file;
 };
 
+// keyword balance: where the ranks' subdomains (LIGGGHTS' and the lattice's alike) are cut along one axis, set by
+// the fix at its first run (core/load_balance.h).
+struct BalanceConfig {
+  int axis = -1;                   // -1: LIGGGHTS' cuts (uniform unless given otherwise)
+  bool automatic = false;          // cuts that even out the estimated cost of the particles' covered cells
+  std::vector<double> fractions;   // or the inner cuts as fractions of the box length, increasing, in (0, 1)
+};
+
 struct CouplingConfig {
   double dx = 0;              // lattice spacing [m]
   double nu = 0;              // kinematic viscosity [m^2/s]
@@ -83,6 +91,7 @@ struct CouplingConfig {
   double lubrication_cutoff_normal = 2.0 / 3.0;
   double lubrication_cutoff_tangential = 0.5;
   double lubrication_min_gap = 1e-3;
+  BalanceConfig balance;
 };
 
 // arg[0..narg-1] are the arguments after the style name. Throws CouplingError with the user-facing message.

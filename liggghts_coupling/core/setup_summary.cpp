@@ -1,5 +1,7 @@
 #include "core/setup_summary.h"
 
+#include "core/load_balance.h"
+
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -80,6 +82,13 @@ std::string format_setup_summary(const SetupFacts& f) {
     s << "  cell cuts " << "xyz"[d];
     for (int cut : L.cuts[d]) s << ' ' << cut;
     s << "\n";
+  }
+  if (f.balance_load) {
+    const BalanceConfig& b = c.balance;
+    s << "  balance     " << "xyz"[b.axis] << (b.automatic ? " auto" : " at the given fractions")
+      << ": the busiest rank's estimated cost " << (*f.balance_load)[1] << " of the mean (even cuts "
+      << (*f.balance_load)[0] << "; a covered cell counted as " << 1 + covered_cell_cost(c.method)
+      << " plain cell updates)\n";
   }
   s << "  schedule    init " << c.init_steps << " fluid-only steps, output ";
   if (c.output_every > 0) s << "every " << c.output_every << " LBM steps to " << c.output_prefix;

@@ -31,6 +31,9 @@ struct SetupFacts {
   double cutghost = 0;                  // LIGGGHTS ghost cut-off [m]
   double cutghost_needed = 0;           // what the coupling needs [m]
   std::optional<BedLoad> bed_load;      // the group's buoyant weight against the lattice; empty: no gravity or fluid
+  // keyword balance: the busiest rank's estimated cost over the mean with even cuts and with the cuts set
+  // (core/load_balance.h); empty without the keyword.
+  std::optional<std::array<double, 2>> balance_load;
 };
 
 // Mach number of u_max on the lattice: u_max (dt_LB/dx) / c_s, c_s = 1/sqrt(3).

@@ -141,7 +141,8 @@ void FixLbmCouple::fail(const char *file, int line, const char *message)
 int FixLbmCouple::setmask()
 {
   if (impl_->config.mode == lc::Mode::none) return 0;  // DEM in vacuum: no per-step call at all
-  return POST_FORCE;
+  // balance: setup_pre_exchange() cuts the subdomains (pre_exchange itself is Fix's empty one)
+  return POST_FORCE | (impl_->config.balance.axis >= 0 ? PRE_EXCHANGE : 0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -161,6 +162,17 @@ void FixLbmCouple::init()
   if (m.templates.active()) or_fail([&] { m.templates.check(m.bodies); });
   if (m.restart.pending && !m.fluid && m.config.mode != lc::Mode::none) check_restart();
   if (m.lubrication) m.lubrication->init(m.host.faces);
+}
+
+/* ---------------------------------------------------------------------- */
+
+// keyword balance, before the first run's exchange of atoms: the subdomains and the lattice blocks cut where the
+// keyword says (fix/subdomain_cuts.h). Once the fluid exists its blocks are fixed, and LIGGGHTS keeps the cuts.
+void FixLbmCouple::setup_pre_exchange()
+{
+  Impl &m = *impl_;
+  if (m.fluid || m.config.balance.axis < 0) return;
+  or_fail([&] { m.host.cuts = lc::apply_balance(lmp, groupbit, m.config, m.host.cells); });
 }
 
 /* ---------------------------------------------------------------------- */
@@ -387,6 +399,7 @@ void FixLbmCouple::print_summary()
   f.dt_dem = update->dt;
   f.lattice = m.host.lattice;
   f.faces = m.host.faces;
+  if (m.host.cuts) f.balance_load = std::array<double, 2>{m.host.cuts->imbalance_even, m.host.cuts->imbalance};
   f.box_length = lc::box_length(lmp);
   particle_sizes(f.d_min, f.d_max);
   f.gravity = m.host.gravity;

@@ -28,6 +28,7 @@ class FixLbmCouple : public Fix {
   int setmask() override;
   void init() override;
   void setup(int) override;
+  void setup_pre_exchange() override;
   void post_force(int) override;
   void post_run() override;
   void write_restart(FILE *) override;

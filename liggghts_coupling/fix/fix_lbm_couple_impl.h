@@ -35,6 +35,7 @@
 #include "fix/lubrication_pairs.h"
 #include "fix/multisphere_bodies.h"
 #include "fix/particle_template_sizes.h"
+#include "fix/subdomain_cuts.h"
 #include "fix/template_poses.h"
 
 
@@ -56,6 +57,7 @@ struct FixLbmCouple::Impl {
     std::optional<std::array<double, 3>> gravity;   // init(): the sum of every fix gravity
     lc::LatticeDecomposition lattice;               // setup()
     std::optional<lc::BedLoad> bed_load;            // setup(): the group's buoyant weight against the lattice
+    std::optional<lc::SubdomainCuts> cuts;          // setup_pre_exchange() of the first run: keyword balance
   } host;
   lc::MultisphereBodies bodies;                     // init(): body tag per atom, for the union of its spheres
   lc::TemplatePoses templates;                      // shape template (constructor)

@@ -392,6 +392,59 @@ def rank_independence(ctx):
     check(worst < 1e-12, "trajectories depend on the rank count: %g m" % worst)
 
 
+# --- balance: a bed in the lower part, the subdomains cut where the cost is even ---------------------------------
+BED_LAYERS = ("lattice         sc 7.5e-4 origin 0.5 0.5 0.5\n"
+              "region          low block 0 3e-3 0 3e-3 0 2.2e-3 units box\n"
+              "create_atoms    1 region low\n"
+              "set             group all diameter 6e-4 density 2500\n")
+
+
+def expected_balanced_cut(planes=60, plane_cells=900, covered_cost=5.0, r=3.0):
+    """The z cut of keyword balance auto for BED_LAYERS, from the cost model the fix documents
+    (core/load_balance.h): a plane costs its cells plus covered_cost per covered cell, a sphere covering
+    pi (r^2 - dz^2) cells of each plane it crosses; the cut where the cumulative cost is nearest half."""
+    layers = [3.75 + 7.5 * k for k in range(3)]  # sphere centres along z [cells], 16 spheres per layer
+    cost = [plane_cells + covered_cost * sum(16 * math.pi * max(0.0, r * r - (k + 0.5 - c) ** 2) for c in layers)
+            for k in range(planes)]
+    half, acc = sum(cost) / 2, [0.0]
+    for c in cost:
+        acc.append(acc[-1] + c)
+    return min(range(1, planes), key=lambda k: abs(acc[k] - half))
+
+
+@case
+def balanced_cuts_np2(ctx):
+    # 48 spheres (6 cells) in 3 layers at the bottom of a 30 x 30 x 60 column, settling onto the floor, on 2 ranks
+    # cut along z. Even cuts give the lower rank all the covered cells; balance z auto moves the cut down to where
+    # the estimated cost is even, balance z 0.25 to plane 15. The trajectories are those of 1 rank either way.
+    base = dict(WALLED, LZ="6e-3", ATOMS=BED_LAYERS, EXTRA=GRAVITY_FLOOR, STEPS="2000", THERMO="400")
+    ref = Run(ctx, 1, scene(**base), name="in.np1")
+    ref.expect_success()
+    positions = dump_positions(ref)
+    cuts = {}
+    for label, keyword in (("auto", "balance z auto"), ("fraction", "balance z 0.25")):
+        r = Run(ctx, 2, scene(PROCESSORS="1 1 2", FIX=keyword, **base), name="in.%s" % label)
+        r.expect_success()
+        m = re.search(r"cell cuts z 0 (\d+) 60", r.out)
+        check(m, "no z cut in the set-up summary" + r.tail())
+        cuts[label] = int(m.group(1))
+        est = re.search(r"estimated cost ([\d.]+) of the mean \(even cuts ([\d.]+)", r.out)
+        check(est, "no balance line in the set-up summary" + r.tail())
+        got = dump_positions(r)
+        worst = max(abs(p - q) for step, atoms_ in positions.items() for i, a in atoms_.items()
+                    for p, q in zip(a[:3], got[step][i][:3]))
+        print("%s: cut at plane %d, estimated busiest rank %s of the mean (even cuts %s), %d atoms, "
+              "largest position difference from np 1 %.3g m" % (keyword, cuts[label], est.group(1), est.group(2),
+                                                                  len(got[max(got)]), worst))
+        check(len(got[max(got)]) == 48, "atoms lost: %d of 48" % len(got[max(got)]))
+        check(worst < 1e-12, "trajectories with %s differ from np 1 by %g m" % (keyword, worst))
+    check(cuts["auto"] == expected_balanced_cut(), "balance z auto cut at plane %d, the cost model gives %d" %
+          (cuts["auto"], expected_balanced_cut()))
+    check(cuts["fraction"] == 15, "balance z 0.25 cut at plane %d, expected 15" % cuts["fraction"])
+    Run(ctx, 2, scene(PROCESSORS="1 1 2", FIX="balance z 0.3 0.6", **base), name="in.bad").expect_error(
+        "keyword 'balance': 2 fraction(s) given for 2 processors along the axis; give 1 (or auto)")
+
+
 # --- hard cases: no NaN, no spurious repulsion, mass conserved ----------------------------------------------------
 def hard_cases(ctx, fix_extra, name, drift_tolerance):
     # 1: hits the floor at 0.5 m/s (0.05 lattice, Mach 0.087); 2-3: in contact; 4: touching the top wall.

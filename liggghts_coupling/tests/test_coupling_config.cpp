@@ -170,7 +170,7 @@ TEST(CouplingConfig, UnknownKeyword) {
             "unknown keyword 'viscosity'; valid keywords: dx nu rho tau dt every substeps collision les method mode "
             "torque buoyancy bc body_force init init_velocity output u_max diagnostics solid_operator weighting subcells "
             "hydrodynamic_radius shape profile pressure_drop bed_height lubrication lubrication_cutoff "
-            "lubrication_min_gap");
+            "lubrication_min_gap balance");
 }
 TEST(CouplingConfig, KeywordGivenTwice) {
   EXPECT_EQ(error_with({"every", "2", "every", "3"}), "keyword 'every' is given twice");
@@ -366,4 +366,28 @@ TEST(CouplingConfig, Lubrication) {
             "keyword 'lubrication_min_gap' needs 'lubrication yes'");
   EXPECT_EQ(error_with({"lubrication", "yes", "mode", "none"}),
             "keyword 'lubrication': needs the fluid (mode two-way or one-way), not mode none");
+}
+
+TEST(CouplingConfig, Balance) {
+  EXPECT_EQ(parse_with({}).balance.axis, -1) << "LIGGGHTS' own cuts by default";
+  const lc::CouplingConfig a = parse_with({"balance", "z", "auto"});
+  EXPECT_EQ(a.balance.axis, 2);
+  EXPECT_TRUE(a.balance.automatic);
+  const lc::CouplingConfig f = parse_with({"balance", "x", "0.3", "0.55", "method", "mem"});
+  EXPECT_EQ(f.balance.axis, 0);
+  EXPECT_FALSE(f.balance.automatic);
+  EXPECT_EQ(f.balance.fractions, (std::vector<double>{0.3, 0.55}));
+  EXPECT_EQ(f.method, lc::Method::mem) << "the fractions end at the next keyword";
+
+  EXPECT_EQ(error_with({"balance", "w", "auto"}), "keyword 'balance' expects an axis (x, y or z), got 'w'");
+  const std::string cuts =
+      "keyword 'balance' expects auto or the inner cuts as increasing fractions of the box length in (0, 1) after "
+      "the axis";
+  EXPECT_EQ(error_with({"balance", "z"}), cuts + ", got nothing");
+  EXPECT_EQ(error_with({"balance", "z", "0.6", "0.3"}), cuts + ", got '0.3'");
+  EXPECT_EQ(error_with({"balance", "z", "1"}), cuts + ", got '1'");
+  EXPECT_EQ(error_with({"balance", "z", "0"}), cuts + ", got '0'");
+  EXPECT_EQ(error_with({"balance", "z", "half"}), cuts + ", got 'half'");
+  EXPECT_EQ(error_with({"balance", "z", "auto", "mode", "none"}),
+            "keyword 'balance': needs the fluid (mode two-way or one-way), not mode none");
 }
