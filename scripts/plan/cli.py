@@ -159,6 +159,10 @@ def main(argv=None):
               "+21 % at d = 8, -8 ... +7 % at d = 12, within 3 % over tau 0.6-1.0; unstable with free particles "
               "whose cells it covers mostly, at any density ratio); the default noble/B2 makes a bed 2-3x too "
               "permeable")
+        if a.ranks > 1:
+            print("bed ranks: cut the column along z ('processors 1 1 %d') and give fix lbm_couple 'balance z auto', "
+                  "which moves the cuts to where the bed's covered cells and the fluid above cost the same; the wall "
+                  "time below assumes an even load" % a.ranks)
     per_particle = ", particles at %.3g k/s" % (rates[2] / 1e3) if math.isfinite(rates[2]) else ""
     print("wall time: %s kernel at %.1f M cell updates/s, method %s: covered cells at %.1f M/s%s%s" %
           (a.kernel, rates[0] / 1e6, a.method, rates[1] / 1e6, per_particle, " (%s)" % rates[3] if rates[3] else ""))
