@@ -399,7 +399,7 @@ void FixLbmCouple::print_summary()
   f.dt_dem = update->dt;
   f.lattice = m.host.lattice;
   f.faces = m.host.faces;
-  if (m.host.cuts) f.balance_load = std::array<double, 2>{m.host.cuts->imbalance_even, m.host.cuts->imbalance};
+  if (m.host.cuts && m.host.cuts->axis >= 0) f.balance_load = std::array<double, 2>{m.host.cuts->imbalance_even, m.host.cuts->imbalance};
   f.box_length = lc::box_length(lmp);
   particle_sizes(f.d_min, f.d_max);
   f.gravity = m.host.gravity;

@@ -39,11 +39,12 @@ std::vector<double> plane_costs(LAMMPS_NS::LAMMPS *lmp, int groupbit, const Coup
 SubdomainCuts apply_balance(LAMMPS_NS::LAMMPS *lmp, int groupbit, const CouplingConfig &c, const Int3 &cells)
 {
   SubdomainCuts out;
-  out.axis = c.balance.axis;
-  out.automatic = c.balance.automatic;
-  const int axis = out.axis, planes = cells[axis];
+  const int axis = c.balance.axis, planes = cells[axis];
   LAMMPS_NS::Comm *comm = lmp->comm;
   const int parts = comm->procgrid[axis];
+  if (parts == 1) return out;  // nothing to cut: the same script runs on one rank
+  out.axis = axis;
+  out.automatic = c.balance.automatic;
   const std::vector<double> cost = plane_costs(lmp, groupbit, c, cells, axis);
   std::vector<double> even(parts - 1);
   for (int k = 1; k < parts; k++) even[k - 1] = static_cast<double>(k) / parts;

@@ -142,6 +142,7 @@ endfunction()
 coupling_bodies_test(clump_drag_np2 2)
 coupling_bodies_test(couette_rotation_np2 2)
 coupling_bodies_test(body_rank_independence 4)
+coupling_bodies_test(body_rank_independence_balanced 4)
 coupling_bodies_test(body_buoyancy_np2 2)
 coupling_bodies_test(rod_turns_broadside_np2 2 long)
 

@@ -334,16 +334,27 @@ def check_rank_independence(ctx, extra, fix):
 
 
 # --- np 1, 2 and 4 give the same body trajectories ---------------------------------------------------------------
+def straddling_bodies():
+    """A dumbbell thrown across the cuts, spinning, and a 3-sphere body crossing the periodic face x = 0."""
+    c = A / math.sqrt(3)
+    return body("a", [(-c, -c, -c, R), (c, c, c, R)], (1.1e-3, 1.6e-3, 1.2e-3), vel=(0.006, 0.001, 0.004),
+                omega=(2.0, -1.0, 3.0)) + \
+        body("b", [(-2e-4, 0, 0, 2.5e-4), (2e-4, 0, 0, 2.5e-4), (0, 2e-4, 0, 2e-4)], (0.4e-3, 0.6e-3, 2.3e-3),
+             vel=(-0.005, 0, 0), omega=(0, 0, 4.0), seed=32452843, mstype=2)
+
+
 @case
 def body_rank_independence(ctx):
     # A dumbbell (two overlapping spheres of radius 4 cells) thrown across the cuts x = 15 cells (np 2, 4) and z = 15 cells (np 4), spinning; a 3-sphere body
     # crossing the periodic face x = 0. Periodic box of 30^3 cells, no gravity, no contacts (the bodies stay apart).
-    c = A / math.sqrt(3)
-    extra = body("a", [(-c, -c, -c, R), (c, c, c, R)], (1.1e-3, 1.6e-3, 1.2e-3), vel=(0.006, 0.001, 0.004),
-                 omega=(2.0, -1.0, 3.0)) + \
-        body("b", [(-2e-4, 0, 0, 2.5e-4), (2e-4, 0, 0, 2.5e-4), (0, 2e-4, 0, 2e-4)], (0.4e-3, 0.6e-3, 2.3e-3),
-             vel=(-0.005, 0, 0), omega=(0, 0, 4.0), seed=32452843, mstype=2)
-    check_rank_independence(ctx, extra, "buoyancy no")
+    check_rank_independence(ctx, straddling_bodies(), "buoyancy no")
+
+
+# --- the same with the subdomains cut unevenly (balance): a body's atoms migrate to their new owners -------------
+@case
+def body_rank_independence_balanced(ctx):
+    # the bodies of body_rank_independence with the x cut of np 2 and 4 moved from cell 15 to cell 9
+    check_rank_independence(ctx, straddling_bodies(), "buoyancy no balance x 0.3")
 
 
 # --- the buoyancy of a body is that of the union, at its centroid ----------------------------------------------
