@@ -59,7 +59,7 @@ KISS = 1.005  # centre distance over d that counts as kissing
 # (series, d, end time in sqrt(d/g)[, box width in d]) per mode
 PLAN = {
     "quick": [("pair", 8, 21)],
-    "medium": [("single", 8, 40), ("single", 8, 40, 12), ("pair", 8, 38), ("single", 12, 40), ("pair", 12, 38)],
+    "medium": [("single", 8, 40), ("single", 8, 40, 12), ("pair", 8, 50), ("single", 12, 40), ("pair", 12, 50)],
 }
 PLAN["full"] = PLAN["medium"]
 
