@@ -58,8 +58,8 @@ ADVICE = ("method mem runs a bed of 150 free spheres (rho' 2, tau 0.55, d = 8) i
           "of the bed rests on the distributor: dP A / W 0.93 / 0.77, and 0.69 / 0.65 on the way back down at 2 / "
           "1.3 u_mf (the channel stays); the defluidised bed is looser (eps 0.47-0.48 for 0.414) and its dP 22 % "
           "lower (hysteresis). The plateau and expansion assertions fail on that: a 5 d periodic column channels "
-          "(started at 4 u_mf from the packed bed it expands homogeneously for ~7000 steps, then channels too); not"
-          " yet known whether a wider column, less friction or lubrication keep it homogeneous.")
+          "(started at 4 u_mf from the packed bed it expands homogeneously for ~7000 steps, then channels too, "
+          "with lubrication on or friction 0.1 as well); not yet known whether a wider column keeps it homogeneous.")
 
 DX, DT = 1e-3, 1e-3  # m, s: a lattice velocity is 1 m/s, a lattice pressure 1000 Pa
 RHO_F, RHO_P = 1000.0, 2000.0
