@@ -48,5 +48,8 @@ def test_bed_choice_of_tau_and_warning_with_a_given_tau():
     assert p.returncode == 0, p.stderr
     assert "bed: the particles' buoyant weight" in p.stdout and "bed pressure drop" not in p.stdout
     assert "solid_operator bounce_back weighting B3" in p.stdout  # the coupling that does not leak in beds
+    assert "method mem: covered cells" in p.stdout  # a bed of free particles is costed as mem
+    assert "'balance z auto'" in p.stdout  # 2 ranks: the cut along the column
+    assert "method psm: covered cells" in plan(*bed, "--bed", "--method", "psm").stdout
     p = plan(*bed, "--bed", "--tau", "0.8")
     assert "fix lbm_couple refuses above 0.1" in p.stdout
