@@ -3,6 +3,7 @@
 //
 //   mpirun -np 2 build/bin/lbm-sphere-array-drag --method psm --d 8 --tau 0.8 [--box 4] [--re 0.05] [--steps 4000]
 //        [--offset 0 0 0] [--weighting B1|B2|B3|step] [--operator noble|superposition|bounce_back] [--subcells 8]
+//        [--mem-walls halfway|interpolated]
 //
 // Reference (Hasimoto 1959, J. Fluid Mech. 5, 317; Sangani & Acrivos 1982, Int. J. Multiphase Flow 8, 343): the
 // drag on a sphere of radius a in a simple cubic array of solid fraction phi, in Stokes flow at superficial
@@ -55,7 +56,7 @@ double hydrodynamic_radius(double F, double U, double nu, double L) {
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr, "lbm-sphere-array-drag: %s\nusage: lbm-sphere-array-drag --method psm|mem --d CELLS --tau T "
                "[--box L/d] [--re Re] [--steps N] [--offset ox oy oz] [--weighting B1|B2|B3|step] [--operator noble|superposition|bounce_back] "
-               "[--subcells N]\n", why);
+               "[--subcells N] [--mem-walls halfway|interpolated]\n", why);
   std::exit(2);
 }
 
@@ -71,6 +72,7 @@ int main(int argc, char** argv) {
   long steps = 4000;
   std::array<double, 3> offset{0, 0, 0};
   PsmOptions po;
+  MemWalls walls = MemWalls::Halfway;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     auto next = [&]() -> const char* {
@@ -96,6 +98,11 @@ int main(int argc, char** argv) {
                                                : PsmSolidOperator::Superposition;
     }
     else if (a == "--subcells") po.subcells = std::atoi(next());
+    else if (a == "--mem-walls") {
+      const std::string m = next();
+      if (m != "halfway" && m != "interpolated") usage("--mem-walls must be halfway or interpolated");
+      walls = m == "interpolated" ? MemWalls::Interpolated : MemWalls::Halfway;
+    }
     else usage(("unknown argument " + a).c_str());
   }
   if (method != "psm" && method != "mem") usage("--method must be psm or mem");
@@ -115,7 +122,7 @@ int main(int argc, char** argv) {
   s.initialise_uniform(1.0, {U0, 0, 0});
   const Particle p{{0.5 * L + offset[0], 0.5 * L + offset[1], 0.5 * L + offset[2]}, {}, {}, a, 1};
   PsmCoupling psm(po);
-  MemCoupling mem;
+  MemCoupling mem(walls);
   ParticleCoupling* pm = method == "mem" ? static_cast<ParticleCoupling*>(&mem) : &psm;
   s.set_coupling(pm);
   pm->particles() = {p};

@@ -25,6 +25,16 @@ std::array<double, 3> rigid_velocity(const Particle& p, const std::array<double,
 bool interior(const LocalGrid& g, const Int3& c) {
   return c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] < g.size[0] && c[1] < g.size[1] && c[2] < g.size[2];
 }
+
+// The fraction q of the link from d = x - x_c (outside the sphere) along c to the surface, the smaller root of
+// |d + q c|^2 = R^2; in [0, 1) when x + c is inside.
+double wall_fraction(const std::array<double, 3>& d, int i, double radius) {
+  const double cc = cx[i] * cx[i] + cy[i] * cy[i] + cz[i] * cz[i];
+  const double dc = d[0] * cx[i] + d[1] * cy[i] + d[2] * cz[i];
+  const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  const double disc = std::max(0.0, dc * dc - cc * (dd - radius * radius));
+  return std::clamp((-dc - std::sqrt(disc)) / cc, 0.0, 1.0);
+}
 }  // namespace
 
 // The cells inside a particle are swept like fluid cells (no fluid cell reads them): the plain sweeps.
@@ -102,12 +112,28 @@ void MemCoupling::map(const LocalGrid& grid, const std::uint8_t* wall, double* f
       if (!interior(grid, xl)) continue;
       const std::size_t kx = grid.index(xl[0], xl[1], xl[2]);
       if (wall[kx] || owner_[kx] != kFluid) continue;
-      const std::array<double, 3> r{lo[0] + xl[0] + 0.5 + 0.5 * cx[i] - p.x[0],
-                                    lo[1] + xl[1] + 0.5 + 0.5 * cy[i] - p.x[1],
-                                    lo[2] + xl[2] + 0.5 + 0.5 * cz[i] - p.x[2]};
+      const std::array<double, 3> d{lo[0] + xl[0] + 0.5 - p.x[0], lo[1] + xl[1] + 0.5 - p.x[1],
+                                    lo[2] + xl[2] + 0.5 - p.x[2]};
+      const std::size_t k2 = grid.index(xl[0] - cx[i], xl[1] - cy[i], xl[2] - cz[i]);
+      double q = 0.5;
+      if (walls_ == MemWalls::Interpolated) {
+        q = wall_fraction(d, i, p.radius);
+        if (q < 0.5 && (wall[k2] || owner_[k2] != kFluid)) q = 0.5;  // no second fluid node: halfway
+      }
+      const std::array<double, 3> r{lo[0] + xl[0] + 0.5 + q * cx[i] - p.x[0], lo[1] + xl[1] + 0.5 + q * cy[i] - p.x[1],
+                                    lo[2] + xl[2] + 0.5 + q * cz[i] - p.x[2]};
       const std::array<double, 3> uw = rigid_velocity(p, r);
-      const double cu = cx[i] * uw[0] + cy[i] * uw[1] + cz[i] * uw[2];
-      links_.push_back({kx, c.k, i, owner_[c.k], -2.0 * inv_cs2 * w[i] * cu, uw, r});
+      const double shift = -2.0 * inv_cs2 * w[i] * (cx[i] * uw[0] + cy[i] * uw[1] + cz[i] * uw[2]);
+      Link l{kx, c.k, k2, i, owner_[c.k], q < 0.5, 1.0, 0.0, shift, uw, r};
+      if (q < 0.5) {
+        l.a = 2 * q;
+        l.b = 1 - 2 * q;
+      } else if (q > 0.5) {
+        l.a = 0.5 / q;
+        l.b = 1 - 0.5 / q;
+        l.shift = shift * 0.5 / q;
+      }
+      links_.push_back(l);
     }
   }
   map_seconds_ += MPI_Wtime() - t0;
@@ -140,15 +166,36 @@ void MemCoupling::refill(const LocalGrid& grid, const SolidCell& c, double* f, b
   }
 }
 
+// Where the populations of a link (x, y = x + c_i, x2 = x - c_i) sit (kernels/sweep_aa.h: the even sweep writes
+// f*_j(x) to slot inv(j) of x, the odd sweep to slot j of x + c_j):
+//   fill, after the even sweep:  f*_i(x) in slot inv(i) of x, f*_i(x2) in slot inv(i) of x2, f*_inv(i)(x) in
+//     slot i of x; the result goes to slot i of y, where the odd sweep at x reads f_inv(i)(x).
+//   finish, after the odd sweep: f*_i(x) in slot i of y, f*_i(x2) in slot i of x, f*_inv(i)(x) in slot inv(i) of
+//     x2; the result goes to slot inv(i) of x, where the next even sweep reads f_inv(i)(x).
+// No link writes a slot another link reads: fill writes only solid cells' slots and reads fluid cells' (a near link
+// needs x2 fluid); finish writes slot inv(i) of x, which a near link (x, inv(i)) would read only with y fluid and a
+// far link (y, i) only with y fluid. Ghost cells hold what is read: at fill the forward exchange (solver.cpp, before
+// after_sweep; again in before_sweep) has brought f*_i(x2) of a ghost x2 into its slot inv(i), which is what the odd
+// sweep at x pulls; at finish slot i of x holds f*_i(x2) from the reverse exchange, and slot inv(i) of a ghost x2
+// holds f*_inv(i)(x) that x pushed there (the reverse exchange writes only slots pushed from outside this rank's
+// interior). So a fluid ghost x2 serves as a second node like an interior one: no fallback at the rank cut.
 void MemCoupling::fill(double* f, bool accumulate_force) {
   const std::size_t s = stride_;
-  for (const Link& l : links_) f[l.i * s + l.y] = f[inv[l.i] * s + l.x] + l.shift;
+  for (const Link& l : links_) {
+    double back = l.a * f[inv[l.i] * s + l.x];
+    if (l.b != 0) back += l.b * (l.near ? f[inv[l.i] * s + l.x2] : f[l.i * s + l.x]);
+    f[l.i * s + l.y] = back + l.shift;
+  }
   if (accumulate_force) accumulate(f, 1.0);
 }
 
 void MemCoupling::finish(double* f) {
   const std::size_t s = stride_;
-  for (const Link& l : links_) f[inv[l.i] * s + l.x] = f[l.i * s + l.y] + l.shift;
+  for (const Link& l : links_) {
+    double back = l.a * f[l.i * s + l.y];
+    if (l.b != 0) back += l.b * (l.near ? f[l.i * s + l.x] : f[inv[l.i] * s + l.x2]);
+    f[inv[l.i] * s + l.x] = back + l.shift;
+  }
   accumulate(f, -1.0);
 }
 

@@ -6,9 +6,18 @@
 // to a solid cell y = x + c_i bounces back halfway with the wall velocity u_w = v + omega x (x_b - x_c) at the
 // link midpoint x_b = x + c_i / 2 (Ladd 1994, eq 5, with the reference density rho0 = 1):
 //   f_inv(i)(x, t + 1) = f*_i(x, t) - 2 w_i rho0 c_i.u_w / c_s^2.
+// Interpolated walls (MemWalls::Interpolated): the linear interpolated bounce-back of Bouzidi, Firdaouss &
+// Lallemand 2001 (Phys. Fluids 13, 3452), its moving-wall term split as in Lallemand & Luo 2003 (J. Comput. Phys.
+// 184, 406). The wall lies at the fraction q of the link, x_w = x + q c_i with |x_w - x_c| = R, and the wall
+// velocity u_w = v + omega x (x_w - x_c) is taken there:
+//   q <  1/2: f_inv(i)(x, t + 1) = 2q f*_i(x) + (1 - 2q) f*_i(x - c_i)              - 2 w_i c_i.u_w / c_s^2,
+//   q >= 1/2: f_inv(i)(x, t + 1) = (f*_i(x) + (2q - 1) f*_inv(i)(x) - 2 w_i c_i.u_w / c_s^2) / (2q).
+// Both are exact for a uniform flow at the wall velocity and give the halfway rule at q = 1/2. Where q < 1/2 and
+// x - c_i is not a fluid cell (a static wall or a particle's cell), the link bounces back halfway.
 // Force on the particle, Galilean-invariant momentum exchange (Wen, Zhang, Tu, Wang & Fang 2014, J. Comput. Phys.
 // 266, 161, eq 11), summed over its links, per step:
-//   F = sum (c_i - u_w) f_out + (c_i + u_w) f_back,   T = sum (x_b - x_c) x F_link,
+//   F = sum (c_i - u_w) f_out + (c_i + u_w) f_back,   T = sum (x_b - x_c) x F_link
+// (interpolated walls: u_w and the arm x_w - x_c at the wall point),
 // f_out = f*_i(x) leaving x towards the solid, f_back = f_inv(i)(x, t + 1) returning, both taken relative to the
 // fluid at rest w_i (its share sums to zero over a closed surface; lbm/src/coupling/mem/mem_coupling.cpp). As in Wen
 // et al. no impulse of covered or uncovered cells is added to the force.
@@ -33,8 +42,12 @@
 
 namespace lbm {
 
+enum class MemWalls { Halfway, Interpolated };
+
 class MemCoupling : public ParticleCoupling {
  public:
+  explicit MemCoupling(MemWalls walls = MemWalls::Halfway) : walls_(walls) {}
+  MemWalls walls() const { return walls_; }
   std::vector<double> solid_fraction(const LocalGrid& grid) const override;  // 1 in solid cells, else 0
   std::vector<double> solid_moments(const LocalGrid& grid) const override;   // eps = 1 in a particle's cells
   std::size_t covered_cells() const override { return covered_interior_; }
@@ -66,13 +79,17 @@ class MemCoupling : public ParticleCoupling {
   void fill(double* f, bool accumulate);
   void finish(double* f);
 
+  // f_back = a f*_i(x) + b g + shift, g = f*_i(x - c_i) (near: q < 1/2) or f*_inv(i)(x) (q >= 1/2); halfway: a = 1,
+  // b = 0.
   struct Link {
-    std::size_t x, y;            // padded indices of the fluid and the solid cell, y = x + c_i
+    std::size_t x, y, x2;        // padded indices of the fluid cell, the solid cell y = x + c_i and x2 = x - c_i
     int i;
     int particle;
-    double shift;                // -2 w_i c_i.u_w / c_s^2
-    std::array<double, 3> uw;    // wall velocity at the link midpoint
-    std::array<double, 3> r;     // link midpoint minus the particle centre
+    bool near;
+    double a, b;
+    double shift;                // -2 w_i c_i.u_w / c_s^2, divided by 2q where q >= 1/2
+    std::array<double, 3> uw;    // wall velocity at the wall point (halfway: the link midpoint)
+    std::array<double, 3> r;     // wall point minus the particle centre
   };
   struct SolidCell {
     std::size_t k;
@@ -82,6 +99,7 @@ class MemCoupling : public ParticleCoupling {
   void refill(const LocalGrid& grid, const SolidCell& c, double* f, bool swapped) const;
   void accumulate(const double* f, double sign);
 
+  MemWalls walls_;
   std::size_t stride_ = 0;
   std::vector<std::int32_t> owner_;  // per padded cell: the particle whose sphere holds its centre, -1 none
   std::vector<SolidCell> solid_, previous_;
