@@ -61,7 +61,8 @@ CoupledFluid::CoupledFluid(MPI_Comm world, const CouplingConfig& c, const std::a
                                         u.velocity_to_lattice(c.init_velocity[1]),
                                         u.velocity_to_lattice(c.init_velocity[2])});
     if (c.method == Method::mem) {
-      mem_ = new lbm::MemCoupling();
+      mem_ = new lbm::MemCoupling(c.mem_walls == MemWalls::interpolated ? lbm::MemWalls::Interpolated
+                                                                         : lbm::MemWalls::Halfway);
       coupling_.reset(mem_);
       solver_->set_coupling(mem_);
     } else {

@@ -13,8 +13,8 @@ namespace {
 
 const char* const kKeywords =
     "dx nu rho tau dt every substeps collision les method mode torque buoyancy bc body_force init init_velocity "
-    "output u_max diagnostics solid_operator weighting subcells hydrodynamic_radius shape profile pressure_drop "
-    "bed_height lubrication lubrication_cutoff lubrication_min_gap";
+    "output u_max diagnostics solid_operator weighting subcells mem_walls hydrodynamic_radius shape profile "
+    "pressure_drop bed_height lubrication lubrication_cutoff lubrication_min_gap";
 bool is_keyword(const std::string& word) {
   std::istringstream names(kKeywords);
   std::string name;
@@ -124,6 +124,7 @@ const char* const kModeNames[] = {"two-way", "one-way", "none"};
 const char* const kBcTypeNames[] = {"wall", "moving_wall", "velocity", "pressure", "outflow", "periodic"};
 const char* const kSolidOperatorNames[] = {"noble", "superposition", "bounce_back"};
 const char* const kWeightingNames[] = {"B1", "B2", "B3", "step"};
+const char* const kMemWallsNames[] = {"halfway", "interpolated"};
 const char* const kFaceNames[] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
 const char* const kWhereNames[] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi", "x", "y", "z"};
 
@@ -224,6 +225,8 @@ void parse_keyword(const std::string& kw, ArgReader& in, CouplingConfig& c) {
   } else if (kw == "subcells") {
     c.subcells = static_cast<int>(
         in.integer(kw, "an integer from 0 to 64 (samples per axis, 0 = closed-form estimate)", 0, 64));
+  } else if (kw == "mem_walls") {
+    c.mem_walls = static_cast<MemWalls>(in.choice(kw, "halfway or interpolated", kMemWallsNames));
   } else if (kw == "hydrodynamic_radius") {
     // Up to +0.5 cells: the enlarged sphere stays within the ghost margin of 1.5 dx (ghost_cut_needed).
     const char* expects = "none, auto or a radius shift in cells from -1 to 0.5";
@@ -295,6 +298,9 @@ CouplingConfig parse_coupling_args(int narg, const char* const* arg) {
     throw CouplingError("missing keyword 'tau' (relaxation time) or 'dt' (LBM time step, s): give exactly one");
   if (c.shape_template() && c.method == Method::mem)
     throw CouplingError("keyword 'shape': template is available with method psm only (method mem sees spheres)");
+  if (seen.count("mem_walls") && c.method != Method::mem)
+    throw CouplingError("keyword 'mem_walls' needs method mem (method psm sets its spheres with solid_operator "
+                        "and weighting)");
   if (seen.count("every") && seen.count("substeps")) throw CouplingError("give either 'every' or 'substeps', not both");
   for (const char* kw : {"lubrication_cutoff", "lubrication_min_gap"})
     if (seen.count(kw) && !c.lubrication)
@@ -310,6 +316,7 @@ const char* to_string(Mode m) { return kModeNames[static_cast<int>(m)]; }
 const char* to_string(BcType t) { return kBcTypeNames[static_cast<int>(t)]; }
 const char* to_string(SolidOperator o) { return kSolidOperatorNames[static_cast<int>(o)]; }
 const char* to_string(Weighting w) { return kWeightingNames[static_cast<int>(w)]; }
+const char* to_string(MemWalls m) { return kMemWallsNames[static_cast<int>(m)]; }
 const char* face_name(int face) { return kFaceNames[face]; }
 
 }  // namespace liggghts_coupling

@@ -15,6 +15,7 @@ enum class Method { psm, mem };
 enum class Mode { two_way, one_way, none };
 enum class SolidOperator { noble, superposition, bounce_back };  // PSM solid collision operator (lbm/coupling/psm/psm_coupling.h)
 enum class Weighting { B1, B2, B3, step };  // PSM weighting (lbm/coupling/psm/psm_weighting.h)
+enum class MemWalls { halfway, interpolated };  // MEM bounce-back rule (lbm/coupling/mem/mem_coupling.h)
 enum class BcType { wall, moving_wall, velocity, pressure, outflow, periodic };
 // Radius of the spheres as the fluid sees them: geometric; larger by the PSM calibration (lbm/coupling/psm/psm_radius.h), so
 // that their hydrodynamic radius is the geometric one; geometric + a given shift in cells.
@@ -66,6 +67,7 @@ struct CouplingConfig {
   SolidOperator solid_operator = SolidOperator::noble;
   Weighting weighting = Weighting::B2;
   int subcells = 8;             // sub-cell samples per axis for the solid fraction; 0: closed-form estimate
+  MemWalls mem_walls = MemWalls::halfway;
   HydroRadius hydrodynamic_radius = HydroRadius::none;
   double radius_shift = 0;      // [cells], with HydroRadius::shift
   // How the fluid sees a multisphere body: the union of its spheres (no templates), or one of its voxel templates,
@@ -94,6 +96,7 @@ const char* to_string(Mode m);
 const char* to_string(BcType t);
 const char* to_string(SolidOperator o);
 const char* to_string(Weighting w);
+const char* to_string(MemWalls m);
 const char* face_name(int face);
 
 }  // namespace liggghts_coupling

@@ -44,7 +44,9 @@ std::string format_setup_summary(const SetupFacts& f) {
   else s << "unknown (give u_max to check it)\n";
   s << "  coupling    ";
   if (c.method == Method::mem)
-    s << "momentum exchange: moving bounce-back, Wen et al. force, equilibrium refill of fresh cells\n";
+    s << "momentum exchange: moving bounce-back "
+      << (c.mem_walls == MemWalls::interpolated ? "interpolated (Bouzidi et al.)" : "halfway")
+      << ", Wen et al. force, equilibrium refill of fresh cells\n";
   else
     s << "partially saturated cells: weighting " << to_string(c.weighting) << ", solid operator "
       << to_string(c.solid_operator) << ", solid fraction "

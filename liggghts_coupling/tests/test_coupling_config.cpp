@@ -169,7 +169,7 @@ TEST(CouplingConfig, UnknownKeyword) {
   EXPECT_EQ(error_with({"viscosity", "1e-6"}),
             "unknown keyword 'viscosity'; valid keywords: dx nu rho tau dt every substeps collision les method mode "
             "torque buoyancy bc body_force init init_velocity output u_max diagnostics solid_operator weighting subcells "
-            "hydrodynamic_radius shape profile pressure_drop bed_height lubrication lubrication_cutoff "
+            "mem_walls hydrodynamic_radius shape profile pressure_drop bed_height lubrication lubrication_cutoff "
             "lubrication_min_gap");
 }
 TEST(CouplingConfig, KeywordGivenTwice) {
@@ -288,6 +288,21 @@ TEST(CouplingConfig, PsmVariants) {
   EXPECT_EQ(error_with({"weighting", "B4"}), "keyword 'weighting' expects B1, B2, B3 or step, got 'B4'");
   EXPECT_EQ(error_with({"subcells", "65"}),
             "keyword 'subcells' expects an integer from 0 to 64 (samples per axis, 0 = closed-form estimate), got '65'");
+}
+
+TEST(CouplingConfig, MemWalls) {
+  EXPECT_EQ(parse_with({"method", "mem"}).mem_walls, lc::MemWalls::halfway);
+  EXPECT_EQ(parse_with({"method", "mem", "mem_walls", "halfway"}).mem_walls, lc::MemWalls::halfway);
+  EXPECT_EQ(parse_with({"mem_walls", "interpolated", "method", "mem"}).mem_walls, lc::MemWalls::interpolated);
+  EXPECT_STREQ(lc::to_string(lc::MemWalls::interpolated), "interpolated");
+  EXPECT_EQ(error_with({"method", "mem", "mem_walls", "bouzidi"}),
+            "keyword 'mem_walls' expects halfway or interpolated, got 'bouzidi'");
+  EXPECT_EQ(error_with({"method", "mem", "mem_walls"}), "keyword 'mem_walls' expects halfway or interpolated, got nothing");
+  const char* psm = "keyword 'mem_walls' needs method mem (method psm sets its spheres with solid_operator and weighting)";
+  EXPECT_EQ(error_with({"mem_walls", "interpolated"}), psm);  // psm is the default method
+  EXPECT_EQ(error_with({"method", "psm", "mem_walls", "halfway"}), psm);
+  EXPECT_EQ(error_with({"method", "mem", "mem_walls", "halfway", "mem_walls", "interpolated"}),
+            "keyword 'mem_walls' is given twice");
 }
 
 TEST(CouplingConfig, HydrodynamicRadius) {
