@@ -9,7 +9,9 @@
 //  - a sphere moving through fluid at rest: the refill changes the fluid mass; the mean density of the fluid
 //    stays at its initial value to the tolerance measured below;
 //  - the force history of a sphere crossing a rank boundary is the same on 1 and 2 ranks to the tolerance below
-//    (the refill averages the density over the neighbours on the refilling rank only).
+//    (the refill averages the density over the neighbours on the refilling rank only);
+//  - the same two with interpolated walls (MemWalls::Interpolated), and a fixed sphere on the cut: 1 and 2 ranks
+//    agree to round-off (test_mem_interpolated.cpp has the drag of interpolated walls).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -76,11 +78,11 @@ TEST(Mem, SphereMovingWithUniformFlowLeavesItUniform) {
 // raises in front and lowers behind: covered cells leave with more mass than fresh ones get, a loss of about
 // Delta rho ~ U per refilled cell, i.e. ~ U^2 for the same distance. Measured (1 and 2 ranks, 24 x 16 x 16,
 // r = 4): mean density change -2.5e-4 at U = 0.02, -7.2e-5 at 0.01 (-7.6e-4 at 0.04, -1.4e-5 at 0.005).
-double mean_density_change(double U) {
+double mean_density_change(double U, MemWalls walls = MemWalls::Halfway) {
   FluidConfig cfg = test::periodic_config(CollisionModel::TRT, 0.8);
   cfg.diagnostics_every = 0;
   auto s = test::make_solver(cfg, {24, 16, 16});
-  MemCoupling mc;
+  MemCoupling mc(walls);
   s->set_coupling(&mc);
   Particle p{{6.3, 8.1, 7.9}, {U, 0.0, 0.0}, {0, 0, 0.002}, 4.0, 1};
   const Diagnostics d0 = s->diagnostics();
@@ -105,13 +107,15 @@ TEST(Mem, RefillMassChangeIsSmallAndQuadraticInTheSpeed) {
 }
 
 // Force history of a sphere crossing the cut at x = 12 (run with 2 ranks: the 1-rank run on a sub-communicator).
-std::vector<double> force_history(MPI_Comm comm, Int3 procs, int steps) {
+std::vector<double> force_history(MPI_Comm comm, Int3 procs, int steps, MemWalls walls = MemWalls::Halfway,
+                                  const Particle& start = {{7.3, 8.1, 7.9}, {0.02, 0.004, 0.0}, {0.001, 0, 0.002},
+                                                           4.0, 1}) {
   FluidConfig cfg = test::periodic_config(CollisionModel::TRT, 0.8);
   cfg.diagnostics_every = 0;
   auto s = test::make_solver(cfg, {24, 16, 16}, comm, procs);
-  MemCoupling mc;
+  MemCoupling mc(walls);
   s->set_coupling(&mc);
-  Particle p{{7.3, 8.1, 7.9}, {0.02, 0.004, 0.0}, {0.001, 0, 0.002}, 4.0, 1};
+  Particle p = start;
   std::vector<double> history;
   for (int step = 0; step < steps; ++step) {
     mc.particles() = {p};
@@ -127,26 +131,62 @@ std::vector<double> force_history(MPI_Comm comm, Int3 procs, int steps) {
   return history;
 }
 
-TEST(Mem, CrossingARankBoundaryOneTwoRanksAgree) {
-  if (test::ranks() != 2) GTEST_SKIP() << "run with 2 ranks";
-  const int steps = 451;  // the sphere moves from x = 7.3 to 16.3 across the cut; odd: ends in the swapped state
+// Largest difference of the force/torque histories on 1 and 2 ranks, relative to the largest value (rank 0; run
+// with 2 ranks: the 1-rank run on a sub-communicator).
+double one_two_ranks_difference(int steps, MemWalls walls, const Particle& start) {
   MPI_Comm one;
   MPI_Comm_split(MPI_COMM_WORLD, test::rank() == 0 ? 0 : MPI_UNDEFINED, 0, &one);
   std::vector<double> h1;
-  if (one != MPI_COMM_NULL) h1 = force_history(one, {1, 1, 1}, steps);
-  const std::vector<double> h2 = force_history(MPI_COMM_WORLD, {2, 1, 1}, steps);
-  if (test::rank() == 0) {
-    double scale = 0, diff = 0;
-    for (std::size_t k = 0; k < h1.size(); ++k) {
-      scale = std::max(scale, std::abs(h1[k]));
-      diff = std::max(diff, std::abs(h1[k] - h2[k]));
-    }
-    std::printf("force/torque history 1 vs 2 ranks: largest difference %.3g of the largest value %.3g\n",
-                diff / scale, scale);
-    EXPECT_GT(scale, 1e-3);
-    EXPECT_LT(diff / scale, 2e-4);  // measured 5.7e-5; without the extra halo exchange (lbm/src/core/solver.cpp) 6e-4
+  if (one != MPI_COMM_NULL) h1 = force_history(one, {1, 1, 1}, steps, walls, start);
+  const std::vector<double> h2 = force_history(MPI_COMM_WORLD, {2, 1, 1}, steps, walls, start);
+  double scale = 0, diff = 0;
+  for (std::size_t k = 0; k < h1.size(); ++k) {
+    scale = std::max(scale, std::abs(h1[k]));
+    diff = std::max(diff, std::abs(h1[k] - h2[k]));
   }
   if (one != MPI_COMM_NULL) MPI_Comm_free(&one);
+  if (test::rank() == 0) {
+    std::printf("force/torque history 1 vs 2 ranks (%s): largest difference %.3g of the largest value %.3g\n",
+                walls == MemWalls::Interpolated ? "interpolated" : "halfway", diff / scale, scale);
+    EXPECT_GT(scale, 1e-3);
+  }
+  return diff / scale;
+}
+
+const Particle kCrossing{{7.3, 8.1, 7.9}, {0.02, 0.004, 0.0}, {0.001, 0, 0.002}, 4.0, 1};
+
+TEST(Mem, CrossingARankBoundaryOneTwoRanksAgree) {
+  if (test::ranks() != 2) GTEST_SKIP() << "run with 2 ranks";
+  // The sphere moves from x = 7.3 to 16.3 across the cut; 451 steps, odd: ends in the swapped state.
+  const double d = one_two_ranks_difference(451, MemWalls::Halfway, kCrossing);
+  // measured 5.7e-5; without the extra halo exchange (lbm/src/core/solver.cpp) 6e-4
+  if (test::rank() == 0) {
+    EXPECT_LT(d, 2e-4);
+  }
+}
+
+// Interpolated walls read second nodes in the ghost layer (fill and finish, lbm/src/coupling/mem/mem_coupling.cpp):
+// without a refill (a fixed sphere on the cut at x = 12, in a flow) 1 and 2 ranks agree to round-off; moving, the
+// refill's per-rank density is the difference, as with halfway walls.
+TEST(Mem, InterpolatedOneTwoRanksAgree) {
+  if (test::ranks() != 2) GTEST_SKIP() << "run with 2 ranks";
+  const Particle fixed{{12.3, 8.1, 7.9}, {}, {0, 0, 0.002}, 4.0, 1};  // rotating in place: no cell changes
+  const double d_fixed = one_two_ranks_difference(301, MemWalls::Interpolated, fixed);
+  const double d_moving = one_two_ranks_difference(451, MemWalls::Interpolated, kCrossing);
+  if (test::rank() == 0) {
+    EXPECT_LT(d_fixed, 1e-12);
+    EXPECT_LT(d_moving, 2e-4);
+  }
+}
+
+TEST(Mem, InterpolatedMassChangeAsSmallAsHalfway) {
+  const double halfway = mean_density_change(0.02), interpolated = mean_density_change(0.02, MemWalls::Interpolated);
+  if (test::rank() == 0)
+    std::printf("moving sphere, 8 cells at U 0.02: mean density change %.3g halfway, %.3g interpolated\n", halfway,
+                interpolated);
+  // Measured -2.27e-4 against -2.52e-4: the refill dominates; the links' own change is small (a fixed sphere:
+  // test_mem_interpolated.cpp).
+  EXPECT_LT(std::abs(interpolated), 1.2 * std::abs(halfway)) << "mean density change of the fluid at U = 0.02";
 }
 
 }  // namespace
