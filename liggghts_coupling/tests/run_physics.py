@@ -232,7 +232,7 @@ def drag_subcell_position_mem_np2(ctx):
 # --- a sphere rotating at fixed omega in a periodic box: torque -8 pi mu a^3 Omega -------------------------------
 # d = 16 cells in a 64^3 box (volume fraction 0.008: the periodic images change the torque by O(phi), < 1 %).
 # Omega a = 0.05 lattice velocity; 1500 steps = 2.3 a^2/nu, the rotlet near field is steady by then.
-def rotating_sphere(ctx, extra_fix="", np=2):
+def rotating_sphere(ctx, extra_fix="", np=2, steps=1500):
     a, omega, c, L = 8e-4, 6.25, 3.2e-3, 6.4e-3
     # LIGGGHTS' set command has no omega: a data file with a Velocities section gives it.
     os.makedirs(ctx.workdir, exist_ok=True)
@@ -240,7 +240,7 @@ def rotating_sphere(ctx, extra_fix="", np=2):
         f.write("rotating sphere\n\n1 atoms\n1 atom types\n\n0 %g xlo xhi\n0 %g ylo yhi\n0 %g zlo zhi\n\n"
                 "Atoms\n\n1 1 %.12g 2500 %.12g %.12g %.12g\n\nVelocities\n\n1 0 0 0 0 0 %.12g\n"
                 % (L, L, L, 2 * a, c, c, c, omega))
-    r = Run(ctx, np, scene(BOX="read_data       rotating.data", FIX=extra_fix, STEPS="1500", THERMO="500"),
+    r = Run(ctx, np, scene(BOX="read_data       rotating.data", FIX=extra_fix, STEPS=str(steps), THERMO="500"),
             name="in.rotating")
     r.expect_success()
     last = thermo(r)[-1]
@@ -264,6 +264,21 @@ def rotating_torque_mem_np2(ctx):
     report("torque 8 pi mu a^3 Omega (mem)", ref, last["tz"], 0.08)
     check(abs(last["tx"]) < 1e-6 * abs(last["tz"]) and abs(last["ty"]) < 1e-6 * abs(last["tz"]),
           "torque off the rotation axis: %s" % last)
+
+
+@case
+def rotating_torque_mem_interpolated_np2(ctx):
+    # Interpolated bounce-back puts the wall on the sphere's surface, not on the staircase: tolerance 2 %. At 1500
+    # steps the torque is still 0.7 % above its value at 3000 (halfway walls alike: +6.6 % and +5.9 %), so this
+    # case runs 3000 steps (measured +1.6 %; +2.3 % at 1500). The fluid mass grows linearly, 5e-8 per step at a
+    # wall speed of 0.05 (the interpolated populations do not return the mass that left; halfway: round-off):
+    # measured 1.5e-4 after 3000 steps, tolerance 3e-4.
+    last, ref = rotating_sphere(ctx, extra_fix="method mem mem_walls interpolated", steps=3000)
+    report("torque 8 pi mu a^3 Omega (mem, interpolated)", ref, last["tz"], 0.02)
+    check(abs(last["tx"]) < 1e-6 * abs(last["tz"]) and abs(last["ty"]) < 1e-6 * abs(last["tz"]),
+          "torque off the rotation axis: %s" % last)
+    print("mass drift %.3g after 3000 steps (tolerance 3e-4)" % last["drift"])
+    check(abs(last["drift"]) < 3e-4, "mass drift %g" % last["drift"])
 
 
 # --- momentum of fluid + particles in a periodic box without gravity ---------------------------------------------
@@ -423,6 +438,13 @@ def hard_cases_mem_np2(ctx):
     # With momentum exchange the fluid mean density changes with the refill (README: Momentum exchange): measured
     # 1.5e-5, tolerance 1e-4.
     hard_cases(ctx, "method mem", "in.hard_mem", 1e-4)
+
+
+@case
+def hard_cases_mem_interpolated_np2(ctx):
+    # Interpolated walls neither conserve the mass on a link (the interpolation weights move it between the
+    # populations of two cells) nor change the refill: the tolerance of halfway, 1e-4.
+    hard_cases(ctx, "method mem mem_walls interpolated", "in.hard_mem_interpolated", 1e-4)
 
 
 # --- two spheres one cell apart in an up-flow: neither pushed apart nor pulled together ---------------------------
@@ -613,6 +635,13 @@ def settling_sphere_mem_d12_np2(ctx):
     # The d = 12 case with momentum exchange (staircase sphere, moving bounce-back, refilled cells).
     U, U_ref = settling_sphere(ctx, 12, 4000, extra_fix="method mem")
     report("terminal velocity Schiller-Naumann + Hasimoto (d 12, mem)", U_ref, U, 0.05)
+
+
+@case
+def settling_sphere_mem_interpolated_d12_np2(ctx):
+    # The same with interpolated walls: a moving sphere, covered and refilled cells, the wall at the surface.
+    U, U_ref = settling_sphere(ctx, 12, 4000, extra_fix="method mem mem_walls interpolated")
+    report("terminal velocity Schiller-Naumann + Hasimoto (d 12, mem interpolated)", U_ref, U, 0.05)
 
 
 if __name__ == "__main__":
