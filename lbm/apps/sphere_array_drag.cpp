@@ -18,8 +18,10 @@
 // to the fluid than its geometric radius a.
 //
 // The fluid starts at the superficial velocity the reference predicts for the geometric radius, so the mean flow
-// starts near its steady value; F/U settles on the viscous time of the box, L^2 / (4 pi^2 nu). Printed every
-// steps/8 and at the end (one line "sphere_array_drag: ..." for scripts).
+// starts near its steady value; F/U settles on the viscous time of the box, L^2 / (4 pi^2 nu), long before F and
+// U do (the mean flow relaxes on M / (6 pi mu a K)): K_F = F / ((1 - phi) 6 pi mu a U), F the measured force,
+// is K from fewer steps (equal at steady state, where F = g (L^3 - V)). Printed every steps/8 and at the end (one
+// line "sphere_array_drag: ..." for scripts).
 #include <mpi.h>
 
 #include <cmath>
@@ -146,11 +148,11 @@ int main(int argc, char** argv) {
     const double U = 0.5 * (momentum_before + dg.momentum[0]) / Vbox;
     const double F_array = g * Vbox;  // the array's drag for the mean pressure gradient g (see the top)
     const double ah = hydrodynamic_radius(F_array, U, nu, L);
-    const double K = F_array / (6 * M_PI * nu * a * U);
+    const double K = F_array / (6 * M_PI * nu * a * U), K_F = f[0] / ((1 - V / Vbox) * 6 * M_PI * nu * a * U);
     if (rank == 0)
       std::printf("%s: method %s d %g tau %g L %d step %ld F %.8g U %.8g Re %.3g K %.6f K_ref %.6f a %g a_h %.5f "
-                  "a_h-a %.4f\n", t == steps ? "sphere_array_drag" : "  progress", method.c_str(), d, tau, L, t,
-                  f[0], U, U * d / nu, K, hasimoto_K(V / Vbox), a, ah, ah - a);
+                  "a_h-a %.4f K_F %.6f\n", t == steps ? "sphere_array_drag" : "  progress", method.c_str(), d, tau, L, t,
+                  f[0], U, U * d / nu, K, hasimoto_K(V / Vbox), a, ah, ah - a, K_F);
   }
   MPI_Finalize();
   return 0;
