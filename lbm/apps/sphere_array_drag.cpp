@@ -151,8 +151,9 @@ int main(int argc, char** argv) {
     const double K = F_array / (6 * M_PI * nu * a * U), K_F = f[0] / ((1 - V / Vbox) * 6 * M_PI * nu * a * U);
     if (rank == 0)
       std::printf("%s: method %s d %g tau %g L %d step %ld F %.8g U %.8g Re %.3g K %.6f K_ref %.6f a %g a_h %.5f "
-                  "a_h-a %.4f K_F %.6f\n", t == steps ? "sphere_array_drag" : "  progress", method.c_str(), d, tau, L, t,
-                  f[0], U, U * d / nu, K, hasimoto_K(V / Vbox), a, ah, ah - a, K_F);
+                  "a_h-a %.4f K_F %.6f\n",
+                  t == steps ? "sphere_array_drag" : "  progress", method.c_str(), d, tau, L, t, f[0], U, U * d / nu,
+                  K, hasimoto_K(V / Vbox), a, ah, ah - a, K_F);
   }
   MPI_Finalize();
   return 0;

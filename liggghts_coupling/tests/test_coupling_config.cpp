@@ -297,8 +297,10 @@ TEST(CouplingConfig, MemWalls) {
   EXPECT_STREQ(lc::to_string(lc::MemWalls::interpolated), "interpolated");
   EXPECT_EQ(error_with({"method", "mem", "mem_walls", "bouzidi"}),
             "keyword 'mem_walls' expects halfway or interpolated, got 'bouzidi'");
-  EXPECT_EQ(error_with({"method", "mem", "mem_walls"}), "keyword 'mem_walls' expects halfway or interpolated, got nothing");
-  const char* psm = "keyword 'mem_walls' needs method mem (method psm sets its spheres with solid_operator and weighting)";
+  EXPECT_EQ(error_with({"method", "mem", "mem_walls"}),
+            "keyword 'mem_walls' expects halfway or interpolated, got nothing");
+  const char* psm =
+      "keyword 'mem_walls' needs method mem (method psm sets its spheres with solid_operator and weighting)";
   EXPECT_EQ(error_with({"mem_walls", "interpolated"}), psm);  // psm is the default method
   EXPECT_EQ(error_with({"method", "psm", "mem_walls", "halfway"}), psm);
   EXPECT_EQ(error_with({"method", "mem", "mem_walls", "halfway", "mem_walls", "interpolated"}),

@@ -106,10 +106,11 @@ TEST(Mem, RefillMassChangeIsSmallAndQuadraticInTheSpeed) {
   EXPECT_LT(fast / slow, 5.0);
 }
 
-// Force history of a sphere crossing the cut at x = 12 (run with 2 ranks: the 1-rank run on a sub-communicator).
-std::vector<double> force_history(MPI_Comm comm, Int3 procs, int steps, MemWalls walls = MemWalls::Halfway,
-                                  const Particle& start = {{7.3, 8.1, 7.9}, {0.02, 0.004, 0.0}, {0.001, 0, 0.002},
-                                                           4.0, 1}) {
+// A sphere crossing the cut at x = 12 of 24 x 16 x 16.
+const Particle kCrossing{{7.3, 8.1, 7.9}, {0.02, 0.004, 0.0}, {0.001, 0, 0.002}, 4.0, 1};
+
+// Force and torque history of a sphere moving from `start` at its velocity.
+std::vector<double> force_history(MPI_Comm comm, Int3 procs, int steps, MemWalls walls, const Particle& start) {
   FluidConfig cfg = test::periodic_config(CollisionModel::TRT, 0.8);
   cfg.diagnostics_every = 0;
   auto s = test::make_solver(cfg, {24, 16, 16}, comm, procs);
@@ -131,8 +132,8 @@ std::vector<double> force_history(MPI_Comm comm, Int3 procs, int steps, MemWalls
   return history;
 }
 
-// Largest difference of the force/torque histories on 1 and 2 ranks, relative to the largest value (rank 0; run
-// with 2 ranks: the 1-rank run on a sub-communicator).
+// Largest difference of the force/torque histories on 1 and 2 ranks, relative to the largest value, on rank 0 (0
+// elsewhere; run with 2 ranks: the 1-rank run on a sub-communicator of rank 0).
 double one_two_ranks_difference(int steps, MemWalls walls, const Particle& start) {
   MPI_Comm one;
   MPI_Comm_split(MPI_COMM_WORLD, test::rank() == 0 ? 0 : MPI_UNDEFINED, 0, &one);
@@ -144,39 +145,29 @@ double one_two_ranks_difference(int steps, MemWalls walls, const Particle& start
     scale = std::max(scale, std::abs(h1[k]));
     diff = std::max(diff, std::abs(h1[k] - h2[k]));
   }
-  if (one != MPI_COMM_NULL) MPI_Comm_free(&one);
-  if (test::rank() == 0) {
-    std::printf("force/torque history 1 vs 2 ranks (%s): largest difference %.3g of the largest value %.3g\n",
-                walls == MemWalls::Interpolated ? "interpolated" : "halfway", diff / scale, scale);
-    EXPECT_GT(scale, 1e-3);
-  }
+  if (one == MPI_COMM_NULL) return 0;
+  MPI_Comm_free(&one);
+  std::printf("force/torque history 1 vs 2 ranks (%s): largest difference %.3g of the largest value %.3g\n",
+              walls == MemWalls::Interpolated ? "interpolated" : "halfway", diff / scale, scale);
+  EXPECT_GT(scale, 1e-3);
   return diff / scale;
 }
-
-const Particle kCrossing{{7.3, 8.1, 7.9}, {0.02, 0.004, 0.0}, {0.001, 0, 0.002}, 4.0, 1};
 
 TEST(Mem, CrossingARankBoundaryOneTwoRanksAgree) {
   if (test::ranks() != 2) GTEST_SKIP() << "run with 2 ranks";
   // The sphere moves from x = 7.3 to 16.3 across the cut; 451 steps, odd: ends in the swapped state.
-  const double d = one_two_ranks_difference(451, MemWalls::Halfway, kCrossing);
-  // measured 5.7e-5; without the extra halo exchange (lbm/src/core/solver.cpp) 6e-4
-  if (test::rank() == 0) {
-    EXPECT_LT(d, 2e-4);
-  }
+  // Measured 5.7e-5; without the extra halo exchange (lbm/src/core/solver.cpp) 6e-4.
+  EXPECT_LT(one_two_ranks_difference(451, MemWalls::Halfway, kCrossing), 2e-4);
 }
 
 // Interpolated walls read second nodes in the ghost layer (fill and finish, lbm/src/coupling/mem/mem_coupling.cpp):
-// without a refill (a fixed sphere on the cut at x = 12, in a flow) 1 and 2 ranks agree to round-off; moving, the
-// refill's per-rank density is the difference, as with halfway walls.
+// without a refill (a sphere rotating in place on the cut at x = 12) 1 and 2 ranks agree to round-off (measured
+// 8e-16); moving, the refill's per-rank density is the difference, as with halfway walls (measured 1.9e-5).
 TEST(Mem, InterpolatedOneTwoRanksAgree) {
   if (test::ranks() != 2) GTEST_SKIP() << "run with 2 ranks";
   const Particle fixed{{12.3, 8.1, 7.9}, {}, {0, 0, 0.002}, 4.0, 1};  // rotating in place: no cell changes
-  const double d_fixed = one_two_ranks_difference(301, MemWalls::Interpolated, fixed);
-  const double d_moving = one_two_ranks_difference(451, MemWalls::Interpolated, kCrossing);
-  if (test::rank() == 0) {
-    EXPECT_LT(d_fixed, 1e-12);
-    EXPECT_LT(d_moving, 2e-4);
-  }
+  EXPECT_LT(one_two_ranks_difference(301, MemWalls::Interpolated, fixed), 1e-12);
+  EXPECT_LT(one_two_ranks_difference(451, MemWalls::Interpolated, kCrossing), 2e-4);
 }
 
 TEST(Mem, InterpolatedMassChangeAsSmallAsHalfway) {

@@ -47,7 +47,8 @@ TEST(MemInterpolated, SphereMovingWithUniformFlowLeavesItUniform) {
   EXPECT_LT(worst_force, 1e-13) << "force on a sphere moving with the flow";
 }
 
-// Hasimoto 1959 / Sangani & Acrivos 1982: F = 6 pi mu a U K(phi) in a simple cubic array (lbm/apps/sphere_array_drag.cpp).
+// Hasimoto 1959 / Sangani & Acrivos 1982: F = 6 pi mu a U K(phi) in a simple cubic array
+// (lbm/apps/sphere_array_drag.cpp).
 double hasimoto_K(double phi) {
   const double c = std::cbrt(phi);
   return 1.0 / (1 - 1.7601 * c + phi - 1.5593 * phi * phi + 3.9799 * std::pow(phi, 8.0 / 3) -
@@ -59,7 +60,7 @@ double hasimoto_K(double phi) {
 // measured on the sphere, which at steady state is g (L^3 - V) (the sphere misses its share g V of the mean
 // gradient; lbm/apps/sphere_array_drag.cpp), U the superficial velocity (mean of two steps). F / U is steady long
 // before F and U are (the mean flow relaxes on M / (6 pi mu a K), 3500 steps at tau 0.6): measured at tau 0.6,
-// d 8, 6000 steps it is 0.09 % above the value after 24000 steps, at tau 0.8 and 3000 steps 0.03 %.
+// d 8, 6000 steps it is 0.09 % above the value after 24000 steps, at tau 0.8 and 3000 steps 0.05 % above 8000's.
 struct ArrayDrag {
   double error;        // K / K_ref - 1
   double mass_change;  // of the fluid, relative, over the run

@@ -47,7 +47,6 @@ enum class MemWalls { Halfway, Interpolated };
 class MemCoupling : public ParticleCoupling {
  public:
   explicit MemCoupling(MemWalls walls = MemWalls::Halfway) : walls_(walls) {}
-  MemWalls walls() const { return walls_; }
   std::vector<double> solid_fraction(const LocalGrid& grid) const override;  // 1 in solid cells, else 0
   std::vector<double> solid_moments(const LocalGrid& grid) const override;   // eps = 1 in a particle's cells
   std::size_t covered_cells() const override { return covered_interior_; }
