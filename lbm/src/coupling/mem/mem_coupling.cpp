@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include <mpi.h>
 
@@ -92,16 +93,18 @@ void MemCoupling::map(const LocalGrid& grid, const std::uint8_t* wall, double* f
         }
   }
 
-  // Fresh cells: solid at the last mapping, fluid now. Marked first, so that no fresh cell lends its (stale)
-  // density to a neighbour's refill.
-  std::vector<const SolidCell*> fresh;
+  // Fresh cells: solid at the last mapping, fluid now, in the interior (refilled here) and in the ghost layer
+  // (refilled by their rank). Marked first, so that no fresh cell lends its (stale) density to a neighbour's refill.
+  std::vector<const SolidCell*> fresh, fresh_ghosts;
   for (const SolidCell& c : previous_)
-    if (owner_[c.k] == kFluid && interior(grid, c.local)) {
+    if (owner_[c.k] == kFluid) {
       owner_[c.k] = kFresh;
-      fresh.push_back(&c);
+      (interior(grid, c.local) ? fresh : fresh_ghosts).push_back(&c);
     }
-  for (const SolidCell* c : fresh) refill(grid, *c, f, swapped);
+  const std::unordered_map<long long, double> ghost_density = share_densities(grid, wall, f, fresh_ghosts);
+  for (const SolidCell* c : fresh) refill(grid, *c, wall, f, swapped, ghost_density);
   for (const SolidCell* c : fresh) owner_[c->k] = kFluid;
+  for (const SolidCell* c : fresh_ghosts) owner_[c->k] = kFluid;
   refilled_ += static_cast<long>(fresh.size());
 
   // Links from the interior fluid cells of this rank into the solid cells.
@@ -139,22 +142,71 @@ void MemCoupling::map(const LocalGrid& grid, const std::uint8_t* wall, double* f
   map_seconds_ += MPI_Wtime() - t0;
 }
 
-// Equilibrium at the solid velocity the cell had, with the mean density of its interior fluid neighbours
-// (1 if it has none). Natural state: slot i holds f_i; swapped: slot inv(i) holds the post-collision f*_i that
-// the next (odd) sweep streams out, so the equilibrium goes there. Either way the density of a cell is the sum
-// of its own 19 slots.
-void MemCoupling::refill(const LocalGrid& grid, const SolidCell& c, double* f, bool swapped) const {
+namespace {
+// The global index of local cell c, wrapped across the periodic lattice.
+long long global_index(const LocalGrid& g, const Int3& c) {
+  long long k = 0;
+  for (int d = 2; d >= 0; --d) k = k * g.global[d] + ((g.offset[d] + c[d]) % g.global[d] + g.global[d]) % g.global[d];
+  return k;
+}
+
+double density(const double* f, std::size_t s, std::size_t k) {
+  double rho = 0;
+  for (int j = 0; j < Q; ++j) rho += f[j * s + k];
+  return rho;
+}
+}  // namespace
+
+// The refill of a fresh cell next to a rank boundary needs the densities of its neighbours in the ghost layer,
+// which the AA state does not hold there. Every rank that has a fresh cell in its ghost layer knows its
+// neighbours in its own interior: it shares their densities (global index, density) with all ranks, so that the
+// owning rank averages over the same cells, with the same values, as one rank would.
+std::unordered_map<long long, double> MemCoupling::share_densities(
+    const LocalGrid& grid, const std::uint8_t* wall, const double* f,
+    const std::vector<const SolidCell*>& fresh_ghosts) const {
+  std::vector<double> mine;  // pairs (global index, density)
+  for (const SolidCell* c : fresh_ghosts)
+    for (int i = 1; i < Q; ++i) {
+      const Int3 nl{c->local[0] + cx[i], c->local[1] + cy[i], c->local[2] + cz[i]};
+      if (!interior(grid, nl)) continue;
+      const std::size_t kn = grid.index(nl[0], nl[1], nl[2]);
+      if (wall[kn] || owner_[kn] != kFluid) continue;
+      mine.push_back(static_cast<double>(global_index(grid, nl)));  // exact below 2^53 cells
+      mine.push_back(density(f, stride_, kn));
+    }
+  int ranks = 1;
+  MPI_Comm_size(grid.comm, &ranks);
+  std::vector<int> counts(ranks), starts(ranks, 0);
+  const int n = static_cast<int>(mine.size());
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, grid.comm);
+  for (int r = 1; r < ranks; ++r) starts[r] = starts[r - 1] + counts[r - 1];
+  std::vector<double> all(static_cast<std::size_t>(starts[ranks - 1] + counts[ranks - 1]));
+  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), starts.data(), MPI_DOUBLE, grid.comm);
+  std::unordered_map<long long, double> shared;
+  for (std::size_t k = 0; k + 1 < all.size(); k += 2) shared[static_cast<long long>(all[k])] = all[k + 1];
+  return shared;
+}
+
+// Equilibrium at the solid velocity the cell had, with the mean density of its fluid neighbours (1 if it has
+// none), those in the ghost layer from the ranks that hold them (share_densities). Natural state: slot i holds
+// f_i; swapped: slot inv(i) holds the post-collision f*_i that the next (odd) sweep streams out, so the
+// equilibrium goes there. Either way the density of a cell is the sum of its own 19 slots.
+void MemCoupling::refill(const LocalGrid& grid, const SolidCell& c, const std::uint8_t* wall, double* f,
+                         bool swapped, const std::unordered_map<long long, double>& ghost_density) const {
   const std::size_t s = stride_;
   double rho_sum = 0;
   int count = 0;
   for (int i = 1; i < Q; ++i) {
     const Int3 nl{c.local[0] + cx[i], c.local[1] + cy[i], c.local[2] + cz[i]};
-    if (!interior(grid, nl)) continue;
     const std::size_t kn = grid.index(nl[0], nl[1], nl[2]);
-    if (owner_[kn] != kFluid) continue;
-    double rho = 0;
-    for (int j = 0; j < Q; ++j) rho += f[j * s + kn];
-    rho_sum += rho;
+    if (wall[kn] || owner_[kn] != kFluid) continue;
+    if (interior(grid, nl)) {
+      rho_sum += density(f, s, kn);
+    } else {
+      const auto it = ghost_density.find(global_index(grid, nl));
+      if (it == ghost_density.end()) continue;  // a neighbour no rank shared: not fluid there
+      rho_sum += it->second;
+    }
     ++count;
   }
   const double rho = count > 0 ? rho_sum / count : 1.0;

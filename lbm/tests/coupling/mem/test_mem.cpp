@@ -8,10 +8,10 @@
 //    and refilled;
 //  - a sphere moving through fluid at rest: the refill changes the fluid mass; the mean density of the fluid
 //    stays at its initial value to the tolerance measured below;
-//  - the force history of a sphere crossing a rank boundary is the same on 1 and 2 ranks to the tolerance below
-//    (the refill averages the density over the neighbours on the refilling rank only);
-//  - the same two with interpolated walls (MemWalls::Interpolated), and a fixed sphere on the cut: 1 and 2 ranks
-//    agree to round-off (test_mem_interpolated.cpp has the drag of interpolated walls).
+//  - the force history of a sphere crossing a rank boundary is the same on 1 and 2 ranks to round-off (the refill
+//    takes its neighbours' densities across the cut from the rank that holds them);
+//  - the same two with interpolated walls (MemWalls::Interpolated), and a sphere rotating in place on the cut
+//    (test_mem_interpolated.cpp has the drag of interpolated walls).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -156,18 +156,18 @@ double one_two_ranks_difference(int steps, MemWalls walls, const Particle& start
 TEST(Mem, CrossingARankBoundaryOneTwoRanksAgree) {
   if (test::ranks() != 2) GTEST_SKIP() << "run with 2 ranks";
   // The sphere moves from x = 7.3 to 16.3 across the cut; 451 steps, odd: ends in the swapped state.
-  // Measured 5.7e-5; without the extra halo exchange (lbm/src/core/solver.cpp) 6e-4.
-  EXPECT_LT(one_two_ranks_difference(451, MemWalls::Halfway, kCrossing), 2e-4);
+  // Measured 6e-16 (5.7e-5 when the refill averaged over the refilling rank's cells only).
+  EXPECT_LT(one_two_ranks_difference(451, MemWalls::Halfway, kCrossing), 1e-12);
 }
 
 // Interpolated walls read second nodes in the ghost layer (fill and finish, lbm/src/coupling/mem/mem_coupling.cpp):
-// without a refill (a sphere rotating in place on the cut at x = 12) 1 and 2 ranks agree to round-off (measured
-// 8e-16); moving, the refill's per-rank density is the difference, as with halfway walls (measured 1.9e-5).
+// 1 and 2 ranks agree to round-off, for a sphere rotating in place on the cut at x = 12 (no refill; measured
+// 8e-16) and for the crossing one (measured 5e-16).
 TEST(Mem, InterpolatedOneTwoRanksAgree) {
   if (test::ranks() != 2) GTEST_SKIP() << "run with 2 ranks";
   const Particle fixed{{12.3, 8.1, 7.9}, {}, {0, 0, 0.002}, 4.0, 1};  // rotating in place: no cell changes
   EXPECT_LT(one_two_ranks_difference(301, MemWalls::Interpolated, fixed), 1e-12);
-  EXPECT_LT(one_two_ranks_difference(451, MemWalls::Interpolated, kCrossing), 2e-4);
+  EXPECT_LT(one_two_ranks_difference(451, MemWalls::Interpolated, kCrossing), 1e-12);
 }
 
 TEST(Mem, InterpolatedMassChangeAsSmallAsHalfway) {

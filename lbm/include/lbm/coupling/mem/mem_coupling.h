@@ -22,8 +22,9 @@
 // fluid at rest w_i (its share sums to zero over a closed surface; lbm/src/coupling/mem/mem_coupling.cpp). As in Wen
 // et al. no impulse of covered or uncovered cells is added to the force.
 // Fresh cells (solid at the last step, fluid now) are refilled with the equilibrium at the solid velocity they had
-// and the mean density of their fluid neighbours on this rank (the "equilibrium refill" of Caiazzo 2008,
-// Prog. Comput. Fluid Dyn. 8, 3, compared by Peng, Teng, Hwang, Guo & Wang 2016, Comput. Math. Appl. 72, 349).
+// and the mean density of their fluid neighbours, on this rank or, across a cut, shared by the rank that holds
+// them (the "equilibrium refill" of Caiazzo 2008, Prog. Comput. Fluid Dyn. 8, 3, compared by Peng, Teng, Hwang,
+// Guo & Wang 2016, Comput. Math. Appl. 72, 349); the same on any number of ranks.
 // It does not conserve mass: the covered cells' mass leaves the fluid, the refill brings in the neighbours'
 // density (measured: test_mem). The cells inside a particle are still swept like fluid cells (their values are
 // never read by a fluid cell), so the solver's sweeps need no change.
@@ -35,6 +36,7 @@
 // Use: MemCoupling mc; solver.set_coupling(&mc); update mc.particles() before each solver.step(), read mc.force(n),
 // mc.torque(n) after it. Cells inside a particle count as solid for the solver's diagnostics() and macroscopic().
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "lbm/core/grid.h"
@@ -71,7 +73,7 @@ class MemCoupling : public ParticleCoupling {
  private:
   // Marks the solid cells of the padded grid (a cell with wall[k] != 0, a static solid or a ghost cell outside a
   // non-periodic face, is never a particle cell), refills the fresh interior cells in the AA state of the next
-  // sweep (swapped: after an even sweep), rebuilds the links and zeroes the forces.
+  // sweep (swapped: after an even sweep), rebuilds the links and zeroes the forces. Collective over grid.comm.
   void map(const LocalGrid& grid, const std::uint8_t* wall, double* f, bool swapped);
   // Bounce-back on the links: fill after an even sweep (force of that step added when accumulate), finish after
   // an odd sweep; the same places as the solver's boundary links (lbm/src/boundary/boundary_links.h).
@@ -95,7 +97,11 @@ class MemCoupling : public ParticleCoupling {
     Int3 local;
     std::array<double, 3> us;  // solid velocity at the cell centre
   };
-  void refill(const LocalGrid& grid, const SolidCell& c, double* f, bool swapped) const;
+  std::unordered_map<long long, double> share_densities(const LocalGrid& grid, const std::uint8_t* wall,
+                                                        const double* f,
+                                                        const std::vector<const SolidCell*>& fresh_ghosts) const;
+  void refill(const LocalGrid& grid, const SolidCell& c, const std::uint8_t* wall, double* f, bool swapped,
+              const std::unordered_map<long long, double>& ghost_density) const;
   void accumulate(const double* f, double sign);
 
   MemWalls walls_;
