@@ -204,7 +204,7 @@ void MemCoupling::refill(const LocalGrid& grid, const SolidCell& c, const std::u
       rho_sum += density(f, s, kn);
     } else {
       const auto it = ghost_density.find(global_index(grid, nl));
-      if (it == ghost_density.end()) continue;  // a neighbour no rank shared: not fluid there
+      if (it == ghost_density.end()) continue;  // not shared: no rank was given this fresh cell's image
       rho_sum += it->second;
     }
     ++count;
