@@ -3,6 +3,7 @@
 //
 //   mpirun -np 2 build/bin/lbm-sphere-array-drag --method psm --d 8 --tau 0.8 [--box 4] [--re 0.05] [--steps 4000]
 //        [--offset 0 0 0] [--weighting B1|B2|B3|step] [--operator noble|superposition|bounce_back] [--subcells 8]
+//        [--mem-walls halfway|interpolated]
 //
 // Reference (Hasimoto 1959, J. Fluid Mech. 5, 317; Sangani & Acrivos 1982, Int. J. Multiphase Flow 8, 343): the
 // drag on a sphere of radius a in a simple cubic array of solid fraction phi, in Stokes flow at superficial
@@ -17,8 +18,10 @@
 // to the fluid than its geometric radius a.
 //
 // The fluid starts at the superficial velocity the reference predicts for the geometric radius, so the mean flow
-// starts near its steady value; F/U settles on the viscous time of the box, L^2 / (4 pi^2 nu). Printed every
-// steps/8 and at the end (one line "sphere_array_drag: ..." for scripts).
+// starts near its steady value; F/U settles on the viscous time of the box, L^2 / (4 pi^2 nu), long before F and
+// U do (the mean flow relaxes on M / (6 pi mu a K)): K_F = F / ((1 - phi) 6 pi mu a U), F the measured force,
+// is K from fewer steps (equal at steady state, where F = g (L^3 - V)). Printed every steps/8 and at the end (one
+// line "sphere_array_drag: ..." for scripts).
 #include <mpi.h>
 
 #include <cmath>
@@ -55,7 +58,7 @@ double hydrodynamic_radius(double F, double U, double nu, double L) {
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr, "lbm-sphere-array-drag: %s\nusage: lbm-sphere-array-drag --method psm|mem --d CELLS --tau T "
                "[--box L/d] [--re Re] [--steps N] [--offset ox oy oz] [--weighting B1|B2|B3|step] [--operator noble|superposition|bounce_back] "
-               "[--subcells N]\n", why);
+               "[--subcells N] [--mem-walls halfway|interpolated]\n", why);
   std::exit(2);
 }
 
@@ -71,6 +74,7 @@ int main(int argc, char** argv) {
   long steps = 4000;
   std::array<double, 3> offset{0, 0, 0};
   PsmOptions po;
+  MemWalls walls = MemWalls::Halfway;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     auto next = [&]() -> const char* {
@@ -96,6 +100,11 @@ int main(int argc, char** argv) {
                                                : PsmSolidOperator::Superposition;
     }
     else if (a == "--subcells") po.subcells = std::atoi(next());
+    else if (a == "--mem-walls") {
+      const std::string m = next();
+      if (m != "halfway" && m != "interpolated") usage("--mem-walls must be halfway or interpolated");
+      walls = m == "interpolated" ? MemWalls::Interpolated : MemWalls::Halfway;
+    }
     else usage(("unknown argument " + a).c_str());
   }
   if (method != "psm" && method != "mem") usage("--method must be psm or mem");
@@ -115,7 +124,7 @@ int main(int argc, char** argv) {
   s.initialise_uniform(1.0, {U0, 0, 0});
   const Particle p{{0.5 * L + offset[0], 0.5 * L + offset[1], 0.5 * L + offset[2]}, {}, {}, a, 1};
   PsmCoupling psm(po);
-  MemCoupling mem;
+  MemCoupling mem(walls);
   ParticleCoupling* pm = method == "mem" ? static_cast<ParticleCoupling*>(&mem) : &psm;
   s.set_coupling(pm);
   pm->particles() = {p};
@@ -139,11 +148,12 @@ int main(int argc, char** argv) {
     const double U = 0.5 * (momentum_before + dg.momentum[0]) / Vbox;
     const double F_array = g * Vbox;  // the array's drag for the mean pressure gradient g (see the top)
     const double ah = hydrodynamic_radius(F_array, U, nu, L);
-    const double K = F_array / (6 * M_PI * nu * a * U);
+    const double K = F_array / (6 * M_PI * nu * a * U), K_F = f[0] / ((1 - V / Vbox) * 6 * M_PI * nu * a * U);
     if (rank == 0)
       std::printf("%s: method %s d %g tau %g L %d step %ld F %.8g U %.8g Re %.3g K %.6f K_ref %.6f a %g a_h %.5f "
-                  "a_h-a %.4f\n", t == steps ? "sphere_array_drag" : "  progress", method.c_str(), d, tau, L, t,
-                  f[0], U, U * d / nu, K, hasimoto_K(V / Vbox), a, ah, ah - a);
+                  "a_h-a %.4f K_F %.6f\n",
+                  t == steps ? "sphere_array_drag" : "  progress", method.c_str(), d, tau, L, t, f[0], U, U * d / nu,
+                  K, hasimoto_K(V / Vbox), a, ah, ah - a, K_F);
   }
   MPI_Finalize();
   return 0;

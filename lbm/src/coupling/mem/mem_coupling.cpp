@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include <mpi.h>
 
@@ -24,6 +25,16 @@ std::array<double, 3> rigid_velocity(const Particle& p, const std::array<double,
 
 bool interior(const LocalGrid& g, const Int3& c) {
   return c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] < g.size[0] && c[1] < g.size[1] && c[2] < g.size[2];
+}
+
+// The fraction q of the link from d = x - x_c (outside the sphere) along c to the surface, the smaller root of
+// |d + q c|^2 = R^2; in [0, 1) when x + c is inside.
+double wall_fraction(const std::array<double, 3>& d, int i, double radius) {
+  const double cc = cx[i] * cx[i] + cy[i] * cy[i] + cz[i] * cz[i];
+  const double dc = d[0] * cx[i] + d[1] * cy[i] + d[2] * cz[i];
+  const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  const double disc = std::max(0.0, dc * dc - cc * (dd - radius * radius));
+  return std::clamp((-dc - std::sqrt(disc)) / cc, 0.0, 1.0);
 }
 }  // namespace
 
@@ -82,16 +93,18 @@ void MemCoupling::map(const LocalGrid& grid, const std::uint8_t* wall, double* f
         }
   }
 
-  // Fresh cells: solid at the last mapping, fluid now. Marked first, so that no fresh cell lends its (stale)
-  // density to a neighbour's refill.
-  std::vector<const SolidCell*> fresh;
+  // Fresh cells: solid at the last mapping, fluid now, in the interior (refilled here) and in the ghost layer
+  // (refilled by their rank). Marked first, so that no fresh cell lends its (stale) density to a neighbour's refill.
+  std::vector<const SolidCell*> fresh, fresh_ghosts;
   for (const SolidCell& c : previous_)
-    if (owner_[c.k] == kFluid && interior(grid, c.local)) {
+    if (owner_[c.k] == kFluid) {
       owner_[c.k] = kFresh;
-      fresh.push_back(&c);
+      (interior(grid, c.local) ? fresh : fresh_ghosts).push_back(&c);
     }
-  for (const SolidCell* c : fresh) refill(grid, *c, f, swapped);
+  const std::unordered_map<long long, double> ghost_density = share_densities(grid, wall, f, fresh_ghosts);
+  for (const SolidCell* c : fresh) refill(grid, *c, wall, f, swapped, ghost_density);
   for (const SolidCell* c : fresh) owner_[c->k] = kFluid;
+  for (const SolidCell* c : fresh_ghosts) owner_[c->k] = kFluid;
   refilled_ += static_cast<long>(fresh.size());
 
   // Links from the interior fluid cells of this rank into the solid cells.
@@ -102,33 +115,98 @@ void MemCoupling::map(const LocalGrid& grid, const std::uint8_t* wall, double* f
       if (!interior(grid, xl)) continue;
       const std::size_t kx = grid.index(xl[0], xl[1], xl[2]);
       if (wall[kx] || owner_[kx] != kFluid) continue;
-      const std::array<double, 3> r{lo[0] + xl[0] + 0.5 + 0.5 * cx[i] - p.x[0],
-                                    lo[1] + xl[1] + 0.5 + 0.5 * cy[i] - p.x[1],
-                                    lo[2] + xl[2] + 0.5 + 0.5 * cz[i] - p.x[2]};
+      const std::array<double, 3> d{lo[0] + xl[0] + 0.5 - p.x[0], lo[1] + xl[1] + 0.5 - p.x[1],
+                                    lo[2] + xl[2] + 0.5 - p.x[2]};
+      const std::size_t k2 = grid.index(xl[0] - cx[i], xl[1] - cy[i], xl[2] - cz[i]);
+      double q = 0.5;
+      if (walls_ == MemWalls::Interpolated) {
+        q = wall_fraction(d, i, p.radius);
+        if (q < 0.5 && (wall[k2] || owner_[k2] != kFluid)) q = 0.5;  // no second fluid node: halfway
+      }
+      const std::array<double, 3> r{lo[0] + xl[0] + 0.5 + q * cx[i] - p.x[0], lo[1] + xl[1] + 0.5 + q * cy[i] - p.x[1],
+                                    lo[2] + xl[2] + 0.5 + q * cz[i] - p.x[2]};
       const std::array<double, 3> uw = rigid_velocity(p, r);
-      const double cu = cx[i] * uw[0] + cy[i] * uw[1] + cz[i] * uw[2];
-      links_.push_back({kx, c.k, i, owner_[c.k], -2.0 * inv_cs2 * w[i] * cu, uw, r});
+      const double shift = -2.0 * inv_cs2 * w[i] * (cx[i] * uw[0] + cy[i] * uw[1] + cz[i] * uw[2]);
+      Link l{kx, c.k, k2, i, owner_[c.k], q < 0.5, 1.0, 0.0, shift, uw, r};
+      if (q < 0.5) {
+        l.a = 2 * q;
+        l.b = 1 - 2 * q;
+      } else if (q > 0.5) {
+        l.a = 0.5 / q;
+        l.b = 1 - 0.5 / q;
+        l.shift = shift * 0.5 / q;
+      }
+      links_.push_back(l);
     }
   }
   map_seconds_ += MPI_Wtime() - t0;
 }
 
-// Equilibrium at the solid velocity the cell had, with the mean density of its interior fluid neighbours
-// (1 if it has none). Natural state: slot i holds f_i; swapped: slot inv(i) holds the post-collision f*_i that
-// the next (odd) sweep streams out, so the equilibrium goes there. Either way the density of a cell is the sum
-// of its own 19 slots.
-void MemCoupling::refill(const LocalGrid& grid, const SolidCell& c, double* f, bool swapped) const {
+namespace {
+// The global index of local cell c, wrapped across the periodic lattice.
+long long global_index(const LocalGrid& g, const Int3& c) {
+  long long k = 0;
+  for (int d = 2; d >= 0; --d) k = k * g.global[d] + ((g.offset[d] + c[d]) % g.global[d] + g.global[d]) % g.global[d];
+  return k;
+}
+
+double density(const double* f, std::size_t s, std::size_t k) {
+  double rho = 0;
+  for (int j = 0; j < Q; ++j) rho += f[j * s + k];
+  return rho;
+}
+}  // namespace
+
+// The refill of a fresh cell next to a rank boundary needs the densities of its neighbours in the ghost layer,
+// which the AA state does not hold there. Every rank that has a fresh cell in its ghost layer knows its
+// neighbours in its own interior: it shares their densities (global index, density) with all ranks, so that the
+// owning rank averages over the same cells, with the same values, as one rank would.
+std::unordered_map<long long, double> MemCoupling::share_densities(
+    const LocalGrid& grid, const std::uint8_t* wall, const double* f,
+    const std::vector<const SolidCell*>& fresh_ghosts) const {
+  std::vector<double> mine;  // pairs (global index, density)
+  for (const SolidCell* c : fresh_ghosts)
+    for (int i = 1; i < Q; ++i) {
+      const Int3 nl{c->local[0] + cx[i], c->local[1] + cy[i], c->local[2] + cz[i]};
+      if (!interior(grid, nl)) continue;
+      const std::size_t kn = grid.index(nl[0], nl[1], nl[2]);
+      if (wall[kn] || owner_[kn] != kFluid) continue;
+      mine.push_back(static_cast<double>(global_index(grid, nl)));  // exact below 2^53 cells
+      mine.push_back(density(f, stride_, kn));
+    }
+  int ranks = 1;
+  MPI_Comm_size(grid.comm, &ranks);
+  std::vector<int> counts(ranks), starts(ranks, 0);
+  const int n = static_cast<int>(mine.size());
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, grid.comm);
+  for (int r = 1; r < ranks; ++r) starts[r] = starts[r - 1] + counts[r - 1];
+  std::vector<double> all(static_cast<std::size_t>(starts[ranks - 1] + counts[ranks - 1]));
+  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), starts.data(), MPI_DOUBLE, grid.comm);
+  std::unordered_map<long long, double> shared;
+  for (std::size_t k = 0; k + 1 < all.size(); k += 2) shared[static_cast<long long>(all[k])] = all[k + 1];
+  return shared;
+}
+
+// Equilibrium at the solid velocity the cell had, with the mean density of its fluid neighbours (1 if it has
+// none), those in the ghost layer from the ranks that hold them (share_densities). Natural state: slot i holds
+// f_i; swapped: slot inv(i) holds the post-collision f*_i that the next (odd) sweep streams out, so the
+// equilibrium goes there. Either way the density of a cell is the sum of its own 19 slots.
+void MemCoupling::refill(const LocalGrid& grid, const SolidCell& c, const std::uint8_t* wall, double* f,
+                         bool swapped, const std::unordered_map<long long, double>& ghost_density) const {
   const std::size_t s = stride_;
   double rho_sum = 0;
   int count = 0;
   for (int i = 1; i < Q; ++i) {
     const Int3 nl{c.local[0] + cx[i], c.local[1] + cy[i], c.local[2] + cz[i]};
-    if (!interior(grid, nl)) continue;
     const std::size_t kn = grid.index(nl[0], nl[1], nl[2]);
-    if (owner_[kn] != kFluid) continue;
-    double rho = 0;
-    for (int j = 0; j < Q; ++j) rho += f[j * s + kn];
-    rho_sum += rho;
+    if (wall[kn] || owner_[kn] != kFluid) continue;
+    if (interior(grid, nl)) {
+      rho_sum += density(f, s, kn);
+    } else {
+      const auto it = ghost_density.find(global_index(grid, nl));
+      if (it == ghost_density.end()) continue;  // not shared: no rank was given this fresh cell's image
+      rho_sum += it->second;
+    }
     ++count;
   }
   const double rho = count > 0 ? rho_sum / count : 1.0;
@@ -140,15 +218,36 @@ void MemCoupling::refill(const LocalGrid& grid, const SolidCell& c, double* f, b
   }
 }
 
+// Where the populations of a link (x, y = x + c_i, x2 = x - c_i) sit (kernels/sweep_aa.h: the even sweep writes
+// f*_j(x) to slot inv(j) of x, the odd sweep to slot j of x + c_j):
+//   fill, after the even sweep:  f*_i(x) in slot inv(i) of x, f*_i(x2) in slot inv(i) of x2, f*_inv(i)(x) in
+//     slot i of x; the result goes to slot i of y, where the odd sweep at x reads f_inv(i)(x).
+//   finish, after the odd sweep: f*_i(x) in slot i of y, f*_i(x2) in slot i of x, f*_inv(i)(x) in slot inv(i) of
+//     x2; the result goes to slot inv(i) of x, where the next even sweep reads f_inv(i)(x).
+// No link writes a slot another link reads: fill writes only solid cells' slots and reads fluid cells' (a near link
+// needs x2 fluid); finish writes slot inv(i) of x, which a near link (x, inv(i)) would read only with y fluid and a
+// far link (y, i) only with y fluid. Ghost cells hold what is read: at fill the forward exchange (solver.cpp, before
+// after_sweep; again in before_sweep) has brought f*_i(x2) of a ghost x2 into its slot inv(i), which is what the odd
+// sweep at x pulls; at finish slot i of x holds f*_i(x2) from the reverse exchange, and slot inv(i) of a ghost x2
+// holds f*_inv(i)(x) that x pushed there (the reverse exchange writes only slots pushed from outside this rank's
+// interior). So a fluid ghost x2 serves as a second node like an interior one: no fallback at the rank cut.
 void MemCoupling::fill(double* f, bool accumulate_force) {
   const std::size_t s = stride_;
-  for (const Link& l : links_) f[l.i * s + l.y] = f[inv[l.i] * s + l.x] + l.shift;
+  for (const Link& l : links_) {
+    double back = l.a * f[inv[l.i] * s + l.x];
+    if (l.b != 0) back += l.b * (l.near ? f[inv[l.i] * s + l.x2] : f[l.i * s + l.x]);
+    f[l.i * s + l.y] = back + l.shift;
+  }
   if (accumulate_force) accumulate(f, 1.0);
 }
 
 void MemCoupling::finish(double* f) {
   const std::size_t s = stride_;
-  for (const Link& l : links_) f[inv[l.i] * s + l.x] = f[l.i * s + l.y] + l.shift;
+  for (const Link& l : links_) {
+    double back = l.a * f[l.i * s + l.y];
+    if (l.b != 0) back += l.b * (l.near ? f[l.i * s + l.x] : f[inv[l.i] * s + l.x2]);
+    f[inv[l.i] * s + l.x] = back + l.shift;
+  }
   accumulate(f, -1.0);
 }
 
