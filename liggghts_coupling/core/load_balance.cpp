@@ -9,10 +9,11 @@
 
 namespace liggghts_coupling {
 
-// Per covered cell and LBM step on top of the plain update (~36 core-ns, the particle-free run of the same
-// bench): psm 85-110 ns in the sweep and 43-111 ns in the mapping (three scenes, 2026-12-24), about 5 plain
-// updates; mem's mapping and links in the bed scene, ~750 ns per cell a sphere holds, about 20.
-double covered_cell_cost(Method method) { return method == Method::mem ? 20.0 : 5.0; }
+// Per covered cell and LBM step on top of the plain update (scripts/bench-couple --scene suspension bed small
+// --method psm mem, 1 rank, 2026-12-24; the plain update 31-39 ns): psm's mapping and solid cells 114-199 ns,
+// 2.9-5.8 plain updates (the bed's spheres at rest reuse the cell cache: the low end); mem's mapping and links per
+// cell a sphere holds 346-512 ns, 9.6-16.7 plain updates.
+double covered_cell_cost(Method method) { return method == Method::mem ? 15.0 : 5.0; }
 
 std::vector<double> covered_per_plane(int planes, bool periodic, const std::vector<SphereExtent>& spheres) {
   constexpr double kPi = 3.14159265358979323846;

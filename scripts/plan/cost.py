@@ -17,10 +17,11 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_THROUGHPUT = os.path.join(HERE, "throughput.json")
 
 # Storage per padded cell: 19 populations of 8 B, the solid flag (1 B) and the PSM slot index (4 B); per covered
-# cell one coverage record (lbm::CellCoverage, 112 B with padding). Rows are padded to 8 cells plus 8 cells of
+# cell the coverage entry the sweep reads (lbm::CellCoverage, 80 B), its fractions (32 B) and its padded index
+# (4 B). Rows are padded to 8 cells plus 8 cells of
 # origin, one ghost layer per side (lbm/include/lbm/core/grid.h).
 BYTES_PER_CELL = 19 * 8 + 1 + 4
-BYTES_PER_COVERED_CELL = 112
+BYTES_PER_COVERED_CELL = 80 + 32 + 4
 
 
 def covered_cells_per_sphere(d_cells, subcells=8, method="psm"):
