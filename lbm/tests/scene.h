@@ -21,6 +21,14 @@ inline std::unique_ptr<Solver> make_solver(const FluidConfig& cfg, Int3 global, 
   return std::make_unique<Solver>(comm, Decomposition::uniform(global, procs, periodic), cfg);
 }
 
+// The force on the first particle of a coupling, summed over the ranks (each holds its links' or cells' share).
+template <class Coupling>
+std::array<double, 3> summed_force(const Coupling& c, MPI_Comm comm = MPI_COMM_WORLD) {
+  std::array<double, 3> f = c.particles().empty() ? std::array<double, 3>{0, 0, 0} : c.force(0);
+  MPI_Allreduce(MPI_IN_PLACE, f.data(), 3, MPI_DOUBLE, MPI_SUM, comm);
+  return f;
+}
+
 inline FluidConfig periodic_config(CollisionModel model, double tau) {
   FluidConfig cfg;
   cfg.collision = model;

@@ -22,11 +22,7 @@
 namespace lbm {
 namespace {
 
-std::array<double, 3> summed_force(const MemCoupling& mc, MPI_Comm comm = MPI_COMM_WORLD) {
-  std::array<double, 3> f = mc.particles().empty() ? std::array<double, 3>{0, 0, 0} : mc.force(0);
-  MPI_Allreduce(MPI_IN_PLACE, f.data(), 3, MPI_DOUBLE, MPI_SUM, comm);
-  return f;
-}
+using test::summed_force;
 
 TEST(Mem, SteadyDragEqualsBodyForceOnTheFluid) {
   FluidConfig cfg = test::periodic_config(CollisionModel::TRT, 1.0);
@@ -46,13 +42,13 @@ TEST(Mem, SteadyDragEqualsBodyForceOnTheFluid) {
   EXPECT_LT(std::abs(f[1]) + std::abs(f[2]), 1e-6 * f[0]);  // small: the off-centre sphere is not symmetric
 }
 
-TEST(Mem, SphereMovingWithUniformFlowLeavesItUniform) {
+void check_uniform_flow_stays_uniform(MemWalls walls) {
   FluidConfig cfg = test::periodic_config(CollisionModel::TRT, 0.8);
   cfg.diagnostics_every = 0;
   auto s = test::make_solver(cfg, {20, 16, 16});
   const std::array<double, 3> u0{0.03, -0.02, 0.01};
   s->initialise_uniform(1.0, u0);
-  MemCoupling mc;
+  MemCoupling mc(walls);
   s->set_coupling(&mc);
   Particle p{{9.3, 9.1, 7.6}, u0, {}, 4.2, 1};  // stays inside the box: no periodic image needed
   double worst_force = 0;
@@ -71,6 +67,13 @@ TEST(Mem, SphereMovingWithUniformFlowLeavesItUniform) {
   });
   EXPECT_LT(du, 1e-13) << "largest deviation from the uniform flow";
   EXPECT_LT(worst_force, 1e-13) << "force on a sphere moving with the flow";
+}
+
+TEST(Mem, SphereMovingWithUniformFlowLeavesItUniform) { check_uniform_flow_stays_uniform(MemWalls::Halfway); }
+
+// both interpolation branches are exact for the equilibrium at the wall velocity
+TEST(Mem, SphereMovingWithUniformFlowLeavesItUniformInterpolated) {
+  check_uniform_flow_stays_uniform(MemWalls::Interpolated);
 }
 
 // The sphere moves 8 cells through fluid at rest; the fluid mass changes by the covered cells' mass leaving and

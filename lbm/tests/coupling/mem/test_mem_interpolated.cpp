@@ -1,7 +1,5 @@
 // Interpolated bounce-back of MemCoupling (MemWalls::Interpolated; lbm/coupling/mem/mem_coupling.h) against the
-// halfway rule (the moving sphere's mass and 1 vs 2 ranks: test_mem.cpp):
-//  - a sphere moving with a uniform flow leaves it uniform (both interpolation branches are exact for the
-//    equilibrium at the wall velocity), to round-off, while cells are covered and refilled;
+// halfway rule (a sphere moving with a uniform flow, the moving sphere's mass and 1 vs 2 ranks: test_mem.cpp):
 //  - the drag of a fixed sphere in a simple cubic array (one sphere in a periodic box, Stokes flow driven by a body
 //    force) against Hasimoto / Sangani & Acrivos, as lbm-sphere-array-drag measures it: how much it changes with
 //    tau (more than halfway's, which does not), and how much with the sphere's place on the lattice (less than
@@ -17,35 +15,7 @@
 namespace lbm {
 namespace {
 
-std::array<double, 3> summed_force(const MemCoupling& mc, MPI_Comm comm = MPI_COMM_WORLD) {
-  std::array<double, 3> f = mc.particles().empty() ? std::array<double, 3>{0, 0, 0} : mc.force(0);
-  MPI_Allreduce(MPI_IN_PLACE, f.data(), 3, MPI_DOUBLE, MPI_SUM, comm);
-  return f;
-}
-
-TEST(MemInterpolated, SphereMovingWithUniformFlowLeavesItUniform) {
-  FluidConfig cfg = test::periodic_config(CollisionModel::TRT, 0.8);
-  cfg.diagnostics_every = 0;
-  auto s = test::make_solver(cfg, {20, 16, 16});
-  const std::array<double, 3> u0{0.03, -0.02, 0.01};
-  s->initialise_uniform(1.0, u0);
-  MemCoupling mc(MemWalls::Interpolated);
-  s->set_coupling(&mc);
-  Particle p{{9.3, 9.1, 7.6}, u0, {}, 4.2, 1};
-  double worst_force = 0;
-  for (int step = 0; step < 200; ++step) {
-    mc.particles() = {p};
-    s->step();
-    const std::array<double, 3> f = summed_force(mc);
-    worst_force = std::max({worst_force, std::abs(f[0]), std::abs(f[1]), std::abs(f[2])});
-    for (int a = 0; a < 3; ++a) p.x[a] += u0[a];
-  }
-  const double du = test::global_max(*s, [&](int, int, int, double rho, const std::array<double, 3>& u) {
-    return std::max({std::abs(rho - 1.0), std::abs(u[0] - u0[0]), std::abs(u[1] - u0[1]), std::abs(u[2] - u0[2])});
-  });
-  EXPECT_LT(du, 1e-13) << "largest deviation from the uniform flow";
-  EXPECT_LT(worst_force, 1e-13) << "force on a sphere moving with the flow";
-}
+using test::summed_force;
 
 // Hasimoto 1959 / Sangani & Acrivos 1982: F = 6 pi mu a U K(phi) in a simple cubic array
 // (lbm/apps/sphere_array_drag.cpp).
