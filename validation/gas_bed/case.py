@@ -48,8 +48,10 @@ ADVICE = ("method mem is stable at a density ratio of 1000 and tau 0.52 (Mach 0.
 GAS = dict(rho_p=1000 * bed.RHO_F, tau=0.52, g=bed.G * (bed.RHO_P / bed.RHO_F - 1) / 999, youngs="5.e8",
            pour_g=0.01, pour_steps=100000)
 WIDTH, PLANES, COUNT = 3, 72, 50
-PACKED_STEPS, LIFT_STEPS = 6000, 8000  # the lifted plug stays inside the 72-cell column for ~1e4 steps
-WINDOW = 3000  # LBM steps at the end of each level (the liquid bed's compressibility time is shorter at tau 0.52)
+# (LBM steps of the packed and the lifted level, the window at the end of each): the lifted plug stays inside the
+# 72-cell column for ~1e4 steps; the column's compressibility time is shorter than the liquid bed's at tau 0.52
+PLAN = {"quick": (4000, 5000, 2000), "medium": (6000, 8000, 3000)}
+PLAN["full"] = PLAN["medium"]
 
 
 def u_mf_ergun(eps=0.41):
@@ -58,9 +60,10 @@ def u_mf_ergun(eps=0.41):
 
 def runs(mode):
     u = u_mf_ergun()
-    run = bed._run(mode, "N50_W3d_rho1000", WIDTH, PLANES, COUNT, [(0.5 * u, PACKED_STEPS), (2 * u, LIFT_STEPS)],
+    packed, lifted, window = PLAN[mode]
+    run = bed._run(mode, "N50_W3d_rho1000", WIDTH, PLANES, COUNT, [(0.5 * u, packed), (2 * u, lifted)],
                    phys=GAS, template="../fluidised_bed/bed.in")
-    run["params"]["window"] = WINDOW
+    run["params"]["window"] = window
     run["series"] = "3 d x 3 d, 50 spheres, rho_p / rho_f 1000"
     return [run]
 
@@ -72,7 +75,8 @@ PLUG = "plug acceleration M dv/dt / (F - W)"
 
 def tolerance(run, mode, quantity):
     if quantity == PERMEABILITY:
-        # as fluidised_bed's (KC's scatter, the staircase's bias at eps 0.40, d 8); the level runs 6000 steps
+        # as fluidised_bed's (KC's scatter, the staircase's bias at eps 0.40, d 8); the level runs 4000 (quick) or
+        # 6000 steps, the column's pressure settling on ~500 steps: 0.01 for what is left of it
         hi = 0.15 + bed.staircase_bias(0.40, 8) + 0.01
         return (-0.15, round(hi, 3)), "-0.15 ... as fluidised_bed: KC's scatter + MEM staircase + 0.01 settling"
     if quantity.startswith(BALANCE):
@@ -87,9 +91,9 @@ def tolerance(run, mode, quantity):
     return None, "recorded"
 
 
-def _window(rows, end):
-    """The block means of the last WINDOW LBM steps before end (a run's first row, all zeros, left out)."""
-    return [r for r in rows if end + 1 - WINDOW < r[1] <= end + 1 and r[4] > 0]
+def _window(rows, end, window):
+    """The block means of the last `window` LBM steps before end (a run's first row, all zeros, left out)."""
+    return [r for r in rows if end + 1 - window < r[1] <= end + 1 and r[4] > 0]
 
 
 def evaluate(run, work):
@@ -99,7 +103,8 @@ def evaluate(run, work):
     mass = COUNT * GAS["rho_p"] * bed.volume()
     weight = COUNT * (GAS["rho_p"] - bed.RHO_F) * bed.volume() * GAS["g"]
     (u0, n0), (u1, n1) = p["levels_exact"]
-    packed, lifted = _window(rows, n0), _window(rows, n0 + n1)
+    window = p["window"]
+    packed, lifted = _window(rows, n0, window), _window(rows, n0 + n1, window)
     if len(packed) < 10 or len(lifted) < 10:
         raise ValueError(f"only {len(packed)} / {len(lifted)} block means in the windows")
     area, nu, d = p["area"], bed.nu_of(GAS), bed.D
@@ -114,7 +119,7 @@ def evaluate(run, work):
     # the packed bed's permeability, as fluidised_bed's: the interior planes' gradient and voidage
     z50 = statistics.fmean(r[4] for r in packed)
     top = bed.Z_D + 2 * (z50 - bed.Z_D)
-    bins = _profile_means(f"{work}/profile_1.csv", n0 - WINDOW, n0)
+    bins = _profile_means(f"{work}/profile_1.csv", n0 - window, n0)
     grad, eps_in = _interior(bins, bed.Z_D + d, top - d)
     k_sim = bed.RHO_F * nu * u0 / grad
     k_kc = bed.RHO_F * nu / kozeny_carman_gradient(1.0, eps_in, d, nu, bed.RHO_F)
