@@ -4,7 +4,7 @@
 // fix/subdomain_cuts.h applies the cuts to LIGGGHTS, whose subdomains the lattice blocks follow.
 //
 // Cost model of an LBM step (scripts/bench-couple, docs/coupling_measurements.md): every cell one plain update, a
-// cell covered by a particle kCoveredCellCost[method] more (the mapping, the solid operator or the bounce-back
+// cell covered by a particle covered_cell_cost(method) more (the mapping, the solid operator or the bounce-back
 // links, the force sums). A bed in the lower part of a column thus loads the lower ranks several times more than
 // the upper ones under even cuts.
 #include <array>

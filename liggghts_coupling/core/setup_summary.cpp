@@ -1,12 +1,11 @@
 #include "core/setup_summary.h"
 
-#include "core/load_balance.h"
-
 #include <cmath>
 #include <sstream>
 #include <string>
 
 #include "core/coupling_error.h"
+#include "core/load_balance.h"
 #include "core/number_text.h"
 #include "lbm/core/units.h"
 #include "lbm/coupling/psm/psm_radius.h"
@@ -47,7 +46,7 @@ std::string format_setup_summary(const SetupFacts& f) {
   s << "  coupling    ";
   if (c.method == Method::mem)
     s << "momentum exchange: moving bounce-back "
-      << (c.mem_walls == MemWalls::interpolated ? "interpolated (Bouzidi et al.)" : "halfway")
+      << to_string(c.mem_walls) << (c.mem_walls == MemWalls::interpolated ? " (Bouzidi et al.)" : "")
       << ", Wen et al. force, equilibrium refill of fresh cells\n";
   else
     s << "partially saturated cells: weighting " << to_string(c.weighting) << ", solid operator "

@@ -172,7 +172,7 @@ void FixLbmCouple::setup_pre_exchange()
 {
   Impl &m = *impl_;
   if (m.fluid || m.config.balance.axis < 0) return;
-  or_fail([&] { m.host.cuts = lc::apply_balance(lmp, groupbit, m.config, m.host.cells); });
+  or_fail([&] { m.host.balance_load = lc::apply_balance(lmp, groupbit, m.config, m.host.cells); });
 }
 
 /* ---------------------------------------------------------------------- */
@@ -399,7 +399,7 @@ void FixLbmCouple::print_summary()
   f.dt_dem = update->dt;
   f.lattice = m.host.lattice;
   f.faces = m.host.faces;
-  if (m.host.cuts && m.host.cuts->axis >= 0) f.balance_load = std::array<double, 2>{m.host.cuts->imbalance_even, m.host.cuts->imbalance};
+  f.balance_load = m.host.balance_load;
   f.box_length = lc::box_length(lmp);
   particle_sizes(f.d_min, f.d_max);
   f.gravity = m.host.gravity;

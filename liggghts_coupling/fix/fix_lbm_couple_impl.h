@@ -57,7 +57,9 @@ struct FixLbmCouple::Impl {
     std::optional<std::array<double, 3>> gravity;   // init(): the sum of every fix gravity
     lc::LatticeDecomposition lattice;               // setup()
     std::optional<lc::BedLoad> bed_load;            // setup(): the group's buoyant weight against the lattice
-    std::optional<lc::SubdomainCuts> cuts;          // setup_pre_exchange() of the first run: keyword balance
+    // setup_pre_exchange() of the first run, keyword balance: the busiest rank's estimated cost over the mean
+    // with even cuts and with the cuts set
+    std::optional<std::array<double, 2>> balance_load;
   } host;
   lc::MultisphereBodies bodies;                     // init(): body tag per atom, for the union of its spheres
   lc::TemplatePoses templates;                      // shape template (constructor)

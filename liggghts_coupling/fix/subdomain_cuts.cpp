@@ -14,8 +14,8 @@ namespace liggghts_coupling {
 
 namespace {
 
-// Each plane's cost in plain cell updates: its cells, and the covered ones kCoveredCellCost more (summed over
-// the ranks' atoms).
+// Each plane's cost in plain cell updates: its cells, and the covered ones covered_cell_cost(method) more (summed
+// over the ranks' atoms).
 std::vector<double> plane_costs(LAMMPS_NS::LAMMPS *lmp, int groupbit, const CouplingConfig &c, const Int3 &cells,
                                 int axis)
 {
@@ -36,24 +36,21 @@ std::vector<double> plane_costs(LAMMPS_NS::LAMMPS *lmp, int groupbit, const Coup
 
 }  // namespace
 
-SubdomainCuts apply_balance(LAMMPS_NS::LAMMPS *lmp, int groupbit, const CouplingConfig &c, const Int3 &cells)
+std::optional<std::array<double, 2>> apply_balance(LAMMPS_NS::LAMMPS *lmp, int groupbit, const CouplingConfig &c,
+                                                   const Int3 &cells)
 {
-  SubdomainCuts out;
   const int axis = c.balance.axis, planes = cells[axis];
   LAMMPS_NS::Comm *comm = lmp->comm;
   const int parts = comm->procgrid[axis];
-  if (parts == 1) return out;  // nothing to cut: the same script runs on one rank
-  out.axis = axis;
-  out.automatic = c.balance.automatic;
+  if (parts == 1) return std::nullopt;  // nothing to cut: the same script runs on one rank
   const std::vector<double> cost = plane_costs(lmp, groupbit, c, cells, axis);
   std::vector<double> even(parts - 1);
   for (int k = 1; k < parts; k++) even[k - 1] = static_cast<double>(k) / parts;
-  out.imbalance_even = imbalance(cost, cuts_from_fractions(even, planes, parts));
-  out.cuts = out.automatic ? balanced_cuts(cost, parts) : cuts_from_fractions(c.balance.fractions, planes, parts);
-  out.imbalance = imbalance(cost, out.cuts);
+  const std::vector<int> cuts =
+      c.balance.automatic ? balanced_cuts(cost, parts) : cuts_from_fractions(c.balance.fractions, planes, parts);
 
   double *split = axis == 0 ? comm->xsplit : axis == 1 ? comm->ysplit : comm->zsplit;
-  for (int k = 1; k < parts; k++) split[k] = static_cast<double>(out.cuts[k - 1]) / planes;
+  for (int k = 1; k < parts; k++) split[k] = static_cast<double>(cuts[k - 1]) / planes;
   comm->uniform = 0;
   // as LIGGGHTS' own re-partitioning does: atoms into the box, the new subdomains, each atom to its owner (it may
   // now lie several subdomains away, beyond the reach of the run's exchange with the neighbours)
@@ -61,7 +58,7 @@ SubdomainCuts apply_balance(LAMMPS_NS::LAMMPS *lmp, int groupbit, const Coupling
   lmp->domain->set_local_box();
   LAMMPS_NS::Irregular irregular(lmp);
   irregular.migrate_atoms();
-  return out;
+  return std::array<double, 2>{imbalance(cost, cuts_from_fractions(even, planes, parts)), imbalance(cost, cuts)};
 }
 
 }  // namespace liggghts_coupling

@@ -9,7 +9,8 @@
 #ifndef LMP_LBM_SUBDOMAIN_CUTS_H
 #define LMP_LBM_SUBDOMAIN_CUTS_H
 
-#include <vector>
+#include <array>
+#include <optional>
 
 #include "core/coupling_config.h"
 #include "core/lattice_decomposition.h"
@@ -20,17 +21,12 @@ class LAMMPS;
 
 namespace liggghts_coupling {
 
-struct SubdomainCuts {
-  int axis = -1;            // -1: LIGGGHTS' own cuts (also with one processor along the axis)
-  bool automatic = false;
-  std::vector<int> cuts;    // inner cuts in lattice planes along the axis
-  double imbalance_even = 1, imbalance = 1;  // estimated cost of the most loaded rank over the mean (load_balance.h)
-};
-
-// The cuts of `balance` for the atoms of groupbit (none with one processor along the axis) (auto: their covered cells per plane; the estimate is made for
-// even cuts too, for the summary), set as LIGGGHTS' split fractions cut / planes. Collective. Throws
-// CouplingError for fractions that do not fit the processor grid or the lattice.
-SubdomainCuts apply_balance(LAMMPS_NS::LAMMPS *lmp, int groupbit, const CouplingConfig &c, const Int3 &cells);
+// Sets the cuts of `balance` as LIGGGHTS' split fractions cut / planes (auto: from the covered cells per plane of
+// the atoms of groupbit). Returns the estimated cost of the most loaded rank over the mean (load_balance.h) with
+// even cuts and with the cuts set, for the summary; empty with one processor along the axis (nothing is cut).
+// Collective. Throws CouplingError for fractions that do not fit the processor grid or the lattice.
+std::optional<std::array<double, 2>> apply_balance(LAMMPS_NS::LAMMPS *lmp, int groupbit, const CouplingConfig &c,
+                                                   const Int3 &cells);
 
 }  // namespace liggghts_coupling
 
