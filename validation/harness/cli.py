@@ -65,7 +65,7 @@ def main(argv=None):
     out_dir = results_dir(mode, args.precision)
     if args.report_only:
         failures = retolerance(out_dir)
-        write_report(out_dir, mode, args.precision)
+        write_report(mode, args.precision)
         print(f"validate: rebuilt {os.path.join(out_dir, 'REPORT.md')}")
         if failures:
             print("outside tolerance: " + ", ".join(failures))
@@ -114,9 +114,9 @@ def main(argv=None):
             print(derived_line(name, rec), flush=True)
             if not rec["passed"]:
                 failures.append(f"{name} {rec['name']} {rec['quantity']}")
-    write_report(out_dir, mode, args.precision)
+    write_report(mode, args.precision)
     if args.precision != "double" and os.path.exists(os.path.join(results_dir(mode), "REPORT.md")):
-        write_report(results_dir(mode), mode)  # its comparison of the precisions
+        write_report(mode)  # its comparison of the precisions
     print(f"validate --{mode}: {k} runs in {time.time() - t_start:.0f} s; report {os.path.join(out_dir, 'REPORT.md')}")
     if crashed:
         return 2

@@ -3,7 +3,7 @@ case's advice, then per case its texts, one table row per record, the tolerances
 the error-against-cost plot."""
 import os
 
-from .cases import load_case
+from .cases import load_case, results_dir
 from .derived import derived_notes
 from .plots import TARGETS, plot_case
 from .results import read_all
@@ -135,12 +135,15 @@ def _precision_section(cases, float_dir):
             "|---|---|---|---|---|---|---|---|"] + rows + [""]
 
 
-def write_report(out_dir, mode_label, precision="double"):
+def write_report(mode, precision="double"):
+    """REPORT.md of a mode's results in one precision (results_dir); the double report lists the float runs beside
+    its own."""
+    out_dir = results_dir(mode, precision)
     cases = read_all(out_dir)
-    label = mode_label if precision == "double" else f"{mode_label}, populations stored in {precision}"
+    label = mode if precision == "double" else f"{mode}, populations stored in {precision}"
     lines = ["# Validation report", ""] + _header(cases, label) + _summary(cases)
     if precision == "double":
-        lines += _precision_section(cases, os.path.join(out_dir, "float"))
+        lines += _precision_section(cases, results_dir(mode, "float"))
     for c in cases:
         lines += _case_section(c, out_dir)
     with open(os.path.join(out_dir, "REPORT.md"), "w") as f:
