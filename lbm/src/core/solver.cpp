@@ -10,7 +10,6 @@
 #include "kernels/cell_moments.h"
 #include "kernels/make_sweeps.h"
 #include "lbm/core/d3q19.h"
-#include "lbm/core/kernel_info.h"
 #include "lbm/coupling/particle_coupling.h"
 #include "parallel/halo_exchange.h"
 
@@ -63,7 +62,7 @@ Solver::Solver(MPI_Comm comm, const Decomposition& dec, const FluidConfig& cfg)
   else f_.emplace<AlignedVector<double>>(Q * grid_.stride(), 0.0);
   solid_.assign(grid_.padded_cells(), 0);
   impl_->sweeps = kernel::make_sweeps(cfg_);
-  impl_->halo = std::make_unique<HaloExchange>(dec_, pos_, grid_, population_bytes(cfg_.precision));
+  impl_->halo = std::make_unique<HaloExchange>(dec_, pos_, grid_);
   const std::ptrdiff_t px = static_cast<std::ptrdiff_t>(grid_.px()), pxy = px * static_cast<std::ptrdiff_t>(grid_.py());
   for (int i = 0; i < Q; ++i) impl_->args.offset[i] = cx[i] + cy[i] * px + cz[i] * pxy;
   impl_->args.stride = grid_.stride();

@@ -20,8 +20,7 @@ MPI_Datatype mpi_type() {
 }
 }  // namespace
 
-HaloExchange::HaloExchange(const Decomposition& dec, Int3 pos, const LocalGrid& grid, std::size_t value_bytes)
-    : grid_(grid) {
+HaloExchange::HaloExchange(const Decomposition& dec, Int3 pos, const LocalGrid& grid) : grid_(grid) {
   MPI_Comm_rank(grid.comm, &my_rank_);
   for (int face = 0; face < 6; ++face) {
     const int axis = face / 2, side = side_of(face);
@@ -39,8 +38,6 @@ HaloExchange::HaloExchange(const Decomposition& dec, Int3 pos, const LocalGrid& 
     const int n = grid.size[axis];
     faces_[face].boundary = layer_cells(axis, side < 0 ? 0 : n - 1);
     faces_[face].ghost = layer_cells(axis, side < 0 ? -1 : n);
-    faces_[face].send.resize(outgoing_[face].size() * faces_[face].ghost.size() * value_bytes);
-    faces_[face].recv.resize(faces_[face].send.size());
   }
 }
 
@@ -60,6 +57,7 @@ template <class Real>
 void HaloExchange::pack(const Real* f, const std::vector<std::size_t>& cells, const std::vector<int>& slots,
                         std::vector<std::byte>& buf) const {
   const std::size_t s = grid_.stride();
+  buf.resize(slots.size() * cells.size() * sizeof(Real));  // once: the size only changes with the precision
   std::byte* out = buf.data();
   for (int i : slots)
     for (std::size_t k : cells) {
@@ -96,6 +94,7 @@ void HaloExchange::exchange(Real* f, bool forward) {
       const int opposite = face ^ 1;
       if (link.neighbour == my_rank_ && faces_[opposite].neighbour == my_rank_) continue;  // self: copy below
       const int count = static_cast<int>(link.send.size() / sizeof(Real));
+      link.recv.resize(link.send.size());
       MPI_Irecv(link.recv.data(), count, mpi_type<Real>(), link.neighbour, opposite, grid_.comm, &requests[nreq++]);
       MPI_Isend(link.send.data(), count, mpi_type<Real>(), link.neighbour, face, grid_.comm, &requests[nreq++]);
     }

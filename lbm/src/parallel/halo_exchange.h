@@ -18,8 +18,7 @@ namespace lbm {
 
 class HaloExchange {
  public:
-  // value_bytes: the size of one stored population (sizeof(Real) of the exchanges below).
-  HaloExchange(const Decomposition& dec, Int3 position, const LocalGrid& grid, std::size_t value_bytes);
+  HaloExchange(const Decomposition& dec, Int3 position, const LocalGrid& grid);
   template <class Real>
   void forward(Real* f) { exchange(f, true); }
   template <class Real>
@@ -29,7 +28,7 @@ class HaloExchange {
   struct FaceLink {
     int neighbour = -1;  // rank across the face, -1 where the face is a domain boundary
     std::vector<std::size_t> boundary, ghost;  // padded indices of the layer inside / outside the face
-    std::vector<std::byte> send, recv;  // the values of the face in their stored type
+    std::vector<std::byte> send, recv;  // the values of the face in their stored type, sized by pack()
   };
   template <class Real>
   void exchange(Real* f, bool forward);
