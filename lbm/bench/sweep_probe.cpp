@@ -7,7 +7,9 @@
 //   - the collision alone, on one block that stays in the L1 cache (the arithmetic ceiling),
 //   - the sweep with an operator that does nothing (the block copies and the memory traffic),
 //   - the whole sweep,
-// in ns per cell update of thread CPU time, best of 15 repetitions (other load on the machine only adds time).
+// in ns per cell update of thread CPU time, best of 15 repetitions (other load on the machine only adds time);
+// then trt with the populations stored in float: computed in double (converted at gather and scatter) and in
+// float (as precision float runs it).
 // --hash instead runs every instantiation from a non-uniform state and prints a hash of the bits of the
 // populations: equal hashes from two builds mean the same arithmetic. The ghost layer is never refreshed, so the
 // states are not physical; the hash and the timings do not need them to be.
@@ -43,11 +45,13 @@ struct NoCollision {
   void operator()(Block&, int, std::size_t) const {}
 };
 
-// n x n rows of `row` cells with one ghost layer, laid out as LocalGrid lays out a rank's block.
+// n x n rows of `row` cells with one ghost layer, laid out as LocalGrid lays out a rank's block; populations stored
+// as Real (float: shifted, g = f - w).
+template <class Real = double>
 struct Box {
   int n, row;
   std::size_t px, pxy, stride;
-  AlignedVector<double> f;
+  AlignedVector<Real> f;
   std::vector<Interval> intervals;
   SweepArgs args;
 
@@ -55,7 +59,7 @@ struct Box {
     px = (8 + row + 1 + 7) / 8 * 8;
     pxy = px * (n + 2);
     stride = (pxy * (n + 2) + 7) / 8 * 8;
-    f.assign(Q * stride, 0.0);
+    f.assign(Q * stride, Real(0));
     for (int z = 0; z < n; ++z)
       for (int y = 0; y < n; ++y) intervals.push_back({(z + 1) * pxy + (y + 1) * px + 8, row});
     for (int i = 0; i < Q; ++i)
@@ -66,7 +70,7 @@ struct Box {
   }
   double cells() const { return double(n) * n * row; }
   void set_rest() {
-    for (int i = 0; i < Q; ++i) std::fill_n(f.data() + i * stride, stride, w[i]);
+    for (int i = 0; i < Q; ++i) std::fill_n(f.data() + i * stride, stride, store<Real>(w[i], i));
   }
   // Equilibria of varying density and velocity plus a small non-equilibrium part, every cell different.
   void set_varied() {
@@ -82,16 +86,16 @@ struct Box {
   }
 };
 
-template <class Collision>
-void run_steps(Box& box, const Collision& c, int steps) {
+template <class Real, class Collision>
+void run_steps(Box<Real>& box, const Collision& c, int steps) {
   for (int s = 0; s < steps; s += 2) {
-    sweep<false, double>(box.args, c);
-    sweep<true, double>(box.args, c);
+    sweep<false, Real>(box.args, c);
+    sweep<true, Real>(box.args, c);
   }
 }
 
-template <class Collision>
-double sweep_ns_per_cell(Box& box, const Collision& c, int steps) {
+template <class Real, class Collision>
+double sweep_ns_per_cell(Box<Real>& box, const Collision& c, int steps) {
   box.set_rest();
   run_steps(box, c, 2);
   double best = 1e300;
@@ -105,25 +109,27 @@ double sweep_ns_per_cell(Box& box, const Collision& c, int steps) {
 
 template <class Collision>
 double block_ns_per_cell(const Collision& c) {
-  alignas(64) Block b;
+  using T = arithmetic_t<Collision>;
+  constexpr int kB = kBlockOf<T>;
+  alignas(64) BlockOf<T> b;
   constexpr long kRepeats = 1000000;
   double best = 1e300;
   for (int r = 0; r < 5; ++r) {
     for (int i = 0; i < Q; ++i)
-      for (int j = 0; j < kBlock; ++j) b[i][j] = w[i] * (1.0 + 1e-3 * j);
+      for (int j = 0; j < kB; ++j) b[i][j] = T(w[i] * (kShifted<T> ? 1e-3 * j : 1.0 + 1e-3 * j));  // f or f - w
     const double t0 = cpu_seconds();
     for (long k = 0; k < kRepeats; ++k) {
-      c(b, kBlock, 0);
+      c(b, kB, 0);
       asm volatile("" : : "r"(&b) : "memory");  // the block is read and written again on every call
     }
     best = std::min(best, cpu_seconds() - t0);
   }
-  return best / (double(kRepeats) * kBlock) * 1e9;
+  return best / (double(kRepeats) * kB) * 1e9;
 }
 
 template <class Collision>
 void print_hash(const char* name, int n, int row, const Collision& c) {
-  Box box(n, row);
+  Box<> box(n, row);
   box.set_varied();
   run_steps(box, c, 10);
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the bytes
@@ -147,10 +153,11 @@ void print_hashes(int n, int row) {
   print_hash("mrt+guo", n, row, Mrt<UniformForce, NoLes>{kTau, kMagic, kForce, {}});
 }
 
-template <class Collision>
-void print_timings(const char* name, Box& box, const Collision& c, int steps) {
+template <class Real, class Collision>
+void print_timings(const char* name, Box<Real>& box, const Collision& c, int steps) {
   std::printf("lbm-sweep-probe: %-8s n %d row %d kBlock %d  collision alone %5.2f ns/cell  sweep %5.2f ns/cell\n",
-              name, box.n, box.row, kBlock, block_ns_per_cell(c), sweep_ns_per_cell(box, c, steps));
+              name, box.n, box.row, kBlockOf<arithmetic_t<Collision>>, block_ns_per_cell(c),
+              sweep_ns_per_cell(box, c, steps));
 }
 
 }  // namespace
@@ -175,11 +182,14 @@ int main(int argc, char** argv) {
     print_hashes(n, row);
     return 0;
   }
-  Box box(n, row);
+  Box<> box(n, row);
   std::printf("lbm-sweep-probe: copies only n %d row %d kBlock %d  sweep %5.2f ns/cell\n", n, row, kBlock,
               sweep_ns_per_cell(box, NoCollision{}, steps));
   print_timings("bgk", box, Bgk<NoForce, NoLes>{kTau, {}, {}}, steps);
   print_timings("trt", box, Trt<NoForce, NoLes>{kTau, kMagic, {}, {}}, steps);
   print_timings("trt+guo", box, Trt<UniformForce, NoLes>{kTau, kMagic, {1e-7, 0, 0}, {}}, steps);
+  Box<float> box_float(n, row);
+  print_timings("trt float-storage", box_float, Trt<NoForce, NoLes>{kTau, kMagic, {}, {}}, steps);
+  print_timings("trt+float", box_float, Trt<NoForce, NoLes, float>{kTau, kMagic, {}, {}}, steps);
   return 0;
 }

@@ -7,6 +7,8 @@
 // which damps them strongly and buys stability near tau = 1/2.
 #include <array>
 
+#include <type_traits>
+
 #include "kernels/collision.h"
 
 namespace lbm::kernel {
@@ -97,8 +99,10 @@ constexpr double mrt_rate(int k, double s_plus, double s_minus) {
   return 1.0;
 }
 
-template <class Force, class Les>
+template <class Force, class Les, class T = double>
 struct Mrt {
+  static_assert(std::is_same_v<T, double>, "MRT computes in double (its 19 x 19 transform is not written for float)");
+  static constexpr bool computes_in_float = false;
   double tau;
   double magic;
   Force force;

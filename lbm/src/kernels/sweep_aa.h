@@ -5,13 +5,16 @@
 //              write f*_i to slot i of x + c_i                                           (streams twice)
 // After an odd step slot i of x holds f_i(x) again ("natural" state). Each cell update reads 19 and writes 19
 // stored values (Real: double, or float holding f_i - w_i, core/population_storage.h): 304 or 152 bytes per lattice
-// update, with no write-allocate traffic since every store hits a line just read. The collision computes in double.
-// Cells are visited in intervals of consecutive fluid cells along x, in blocks of kBlock cells.
+// update, with no write-allocate traffic since every store hits a line just read. The collision computes in its
+// value_type (kernels/collision.h): in double, the stored values are converted to f_i and back; a float operator
+// on float storage takes them as they are.
+// Cells are visited in intervals of consecutive fluid cells along x, in blocks of kBlockOf<T> cells.
 #include <algorithm>
 #include <array>
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/population_storage.h"
@@ -34,41 +37,57 @@ struct SweepArgs {
   const std::vector<Interval>* intervals = nullptr;
 };
 
+// A stored value as the collision's arithmetic T takes it, and back: f_i in double, g_i itself in float.
+template <class T, class Real>
+inline T gather(Real v, int i) {
+  static_assert(std::is_same_v<T, double> || std::is_same_v<Real, float>, "float arithmetic needs float storage");
+  if constexpr (std::is_same_v<T, double>) return load(v, i);
+  else return v;
+}
+template <class T, class Real>
+inline Real scatter(T v, int i) {
+  if constexpr (std::is_same_v<T, double>) return store<Real>(v, i);
+  else return v;
+}
+
 // One block of cells starting at padded index k0: gather, collide, scatter. Full blocks (Full = true) have a
-// compile-time length kBlock, so copies become vector moves and the operator's loops have constant trip counts;
-// the remainder of an interval (n < kBlock cells) copies element-wise under a mask, never past the interval.
+// compile-time length kBlockOf<T>, so copies become vector moves and the operator's loops have constant trip
+// counts; the remainder of an interval (n < kBlockOf<T> cells) copies element-wise under a mask, never past the
+// interval.
 template <bool Odd, bool Full, class Real, class Collision>
 inline void sweep_block(Real* f, std::size_t s, const std::array<std::ptrdiff_t, Q>& offset, std::size_t k0,
                         int n, const Collision& collide) {
-  alignas(64) Block b;
+  using T = arithmetic_t<Collision>;
+  constexpr int kB = kBlockOf<T>;
+  alignas(64) BlockOf<T> b;
   LBM_UNROLL for (int i = 0; i < Q; ++i) {
     const Real* src = Odd ? f + inv[i] * s + k0 - offset[i] : f + i * s + k0;
     if constexpr (Full) {
-      for (int j = 0; j < kBlock; ++j) b[i][j] = load(src[j], i);
+      for (int j = 0; j < kB; ++j) b[i][j] = gather<T>(src[j], i);
     } else {
-      for (int j = 0; j < kBlock; ++j)
-        if (j < n) b[i][j] = load(src[j], i);
+      for (int j = 0; j < kB; ++j)
+        if (j < n) b[i][j] = gather<T>(src[j], i);
     }
   }
-  collide(b, Full ? kBlock : n, k0);  // k0 lets an operator find per-cell data (e.g. solid fractions)
+  collide(b, Full ? kB : n, k0);  // k0 lets an operator find per-cell data (e.g. solid fractions)
   LBM_UNROLL for (int i = 0; i < Q; ++i) {
     Real* dst = Odd ? f + i * s + k0 + offset[i] : f + inv[i] * s + k0;
     if constexpr (Full) {
-      for (int j = 0; j < kBlock; ++j) dst[j] = store<Real>(b[i][j], i);
+      for (int j = 0; j < kB; ++j) dst[j] = scatter<T, Real>(b[i][j], i);
     } else {
-      for (int j = 0; j < kBlock; ++j)
-        if (j < n) dst[j] = store<Real>(b[i][j], i);
+      for (int j = 0; j < kB; ++j)
+        if (j < n) dst[j] = scatter<T, Real>(b[i][j], i);
     }
   }
 }
 
 template <bool Odd, class Real, class Collision>
 void sweep(const SweepArgs& a, const Collision& collide) {
+  constexpr int kB = kBlockOf<arithmetic_t<Collision>>;
   Real* const f = static_cast<Real*>(a.f);
   for (const Interval& iv : *a.intervals) {
     int x = 0;
-    for (; x + kBlock <= iv.length; x += kBlock)
-      sweep_block<Odd, true>(f, a.stride, a.offset, iv.begin + x, kBlock, collide);
+    for (; x + kB <= iv.length; x += kB) sweep_block<Odd, true>(f, a.stride, a.offset, iv.begin + x, kB, collide);
     if (x < iv.length) sweep_block<Odd, false>(f, a.stride, a.offset, iv.begin + x, iv.length - x, collide);
   }
 }
@@ -81,13 +100,19 @@ struct Sweeps {
   std::string name;  // e.g. "trt+guo" ("trt+guo+float" in single precision), printed in summaries and by the benchmark
 };
 
+// Float storage: "+float" where the operator computes in float too, "+float-storage" where it computes in double.
 template <class Collision>
 Sweeps sweeps_for(const Collision& c, std::string name, Precision precision) {
-  if (precision == Precision::Float)
+  if constexpr (std::is_same_v<arithmetic_t<Collision>, float>) {
     return {[c](const SweepArgs& a) { sweep<false, float>(a, c); },
             [c](const SweepArgs& a) { sweep<true, float>(a, c); }, std::move(name) + "+float"};
-  return {[c](const SweepArgs& a) { sweep<false, double>(a, c); },
-          [c](const SweepArgs& a) { sweep<true, double>(a, c); }, std::move(name)};
+  } else {
+    if (precision == Precision::Float)
+      return {[c](const SweepArgs& a) { sweep<false, float>(a, c); },
+              [c](const SweepArgs& a) { sweep<true, float>(a, c); }, std::move(name) + "+float-storage"};
+    return {[c](const SweepArgs& a) { sweep<false, double>(a, c); },
+            [c](const SweepArgs& a) { sweep<true, double>(a, c); }, std::move(name)};
+  }
 }
 
 }  // namespace lbm::kernel
