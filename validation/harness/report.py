@@ -48,8 +48,11 @@ def _summary(cases):
              "|---|---|" + "---|" * len(TARGETS)]
     for c in cases:
         by_q = {}
+        # a check (a balance, a bound) is no accuracy; a sample (one of the runs a derived mean averages) is not
+        # the case's result
+        samples = getattr(load_case(c["case"]), "SAMPLE_QUANTITIES", ())
         for r in c["runs"] + c.get("derived_runs", []):
-            if r["error"] is not None and not r.get("check"):  # a check (a balance, a bound) is no accuracy
+            if r["error"] is not None and not r.get("check") and r["quantity"] not in samples:
                 by_q.setdefault((r["series"], r["quantity"]), []).append(r)
         for (series, q), runs in by_q.items():
             cells = []

@@ -29,7 +29,7 @@ import math
 
 import numpy as np
 
-from validation.case_helpers import parity_averaged_flow, parity_row_interval, steady_mean
+from validation.case_helpers import parity_averaged_flow, parity_row_interval, pseudo_run, steady_mean
 from validation.couplings import couplings
 from validation.harness.plots import save_figure
 from validation.hindered_settling.placement import random_sequential_addition, solid_fraction, sphere_count
@@ -69,14 +69,18 @@ DX, RHO = 1e-3, 1000.0  # dx 1 mm, dt 1 ms: lattice values read directly in SI (
 N_SPHERES = 54
 RE_TARGET = 0.1
 SEEDS = (11, 12, 13)
+# mem_central at phi 0.4-0.6, at d = 8 and ~12: eight arrangements, since three left the mean's standard error at
+# ~2 % (the seeds of one phi spread by up to 7 %), the size of the differences the series is read for
+SEEDS_DENSE = SEEDS + (14, 15, 16, 17, 18)
 COUPLINGS = {"noble_B2": {}, **couplings("bounce_back_B3", "mem", "mem_central", "mem_interpolated")}
 RSA_LIMIT = 0.3  # above it the arrangement is a hard-sphere fluid (RSA jams at 0.38)
 FINE = 12  # the resolution series: the d = 8 arrangements scaled to ~12 cells per diameter (mem_central, phi >= 0.4)
 PLAN = {
     "quick": [(0.3, "mem", 11), (0.3, "bounce_back_B3", 11), (0.5, "mem_central", 11)],
-    "medium": [(phi, c, seed) for phi in (0.1, 0.2, 0.3, 0.4, 0.5, 0.6) for c in COUPLINGS for seed in SEEDS] +
+    "medium": [(phi, c, seed) for phi in (0.1, 0.2, 0.3, 0.4, 0.5, 0.6) for c in COUPLINGS
+               for seed in (SEEDS_DENSE if c == "mem_central" and phi >= 0.4 else SEEDS)] +
               [(0.5, c, SEEDS[0], tau) for c in ("mem", "mem_central", "mem_interpolated") for tau in TAUS] +
-              [(phi, "mem_central", seed, TAU, FINE) for phi in (0.4, 0.5, 0.6) for seed in SEEDS],
+              [(phi, "mem_central", seed, TAU, FINE) for phi in (0.4, 0.5, 0.6) for seed in SEEDS_DENSE],
 }
 PLAN["full"] = PLAN["medium"]
 
@@ -143,8 +147,16 @@ def runs(mode):
     return [_run(*p) for p in PLAN[mode]]
 
 
+DRAG = "drag F / (3 pi mu d U)"
+MEAN = DRAG + ", mean of the arrangements"
+SAMPLE_QUANTITIES = (DRAG,)  # the summary table lists the series' means (derived_runs), not single arrangements
+
+
 def tolerance(run, mode, quantity):
     st = run["settings"]
+    if quantity == DRAG and st["coupling"] not in ("noble_B2", "mem_interpolated"):
+        return None, ("recorded: one arrangement of ~54 spheres (they spread by +-4 %, one standard deviation); "
+                      "their mean is asserted")
     if st["coupling"] == "noble_B2":
         return None, "recorded: the default PSM leaks (packed_bed); how much in an array has no bound derived here"
     # The fit's dense term is Kozeny-Carman's, whose constant scatters by KC_SCATTER in k (packed_bed); its dilute
@@ -178,18 +190,37 @@ def evaluate(run, work):
     re = u_last * d / nu
     ref = beetstra(phi, re)
     balance = drag / (f * (L * DX) ** 3 * (1 - phi))  # the spheres carry the body force on the fluid
-    return [dict(quantity="drag F / (3 pi mu d U)", value=float(F), reference=float(ref), error=float(F / ref - 1),
+    return [dict(quantity=DRAG, value=float(F), reference=float(ref), error=float(F / ref - 1),
                  extra={"phi": f"{phi:.4f}", "Re": f"{re:.3f}", "drift": f"{100 * drift:+.3f} %",
                         "spheres": p["n"], "drag / (f (1 - phi) L^3)": f"{balance:.4f}"})]
 
 
-def derived(records):
+def _by_series(records):
     by = {}
     for r in records:
-        if r.get("value") is not None:
-            by.setdefault(r["series"], []).append(r["error"])
-    return [f"{series}: mean {100 * np.mean(e):+.1f} %, seeds {' / '.join(f'{100 * x:+.1f}' for x in e)} %"
-            for series, e in by.items()]
+        if r.get("value") is not None and r["quantity"] == DRAG:
+            by.setdefault(r["series"], []).append(r)
+    return by
+
+
+def derived_runs(records):
+    """Per series (solid fraction, coupling, tau, resolution) the mean of F / F_Beetstra over its arrangements (each
+    against Beetstra at its own Re), judged by tolerance() as the series' result; the cost is that of its runs."""
+    out = []
+    for series, runs in _by_series(records).items():
+        ratio = float(np.mean([1 + r["error"] for r in runs]))
+        base = runs[0]
+        name = base["name"].replace(f"_s{base['settings']['seed']}", "_mean")
+        out.append(pseudo_run(base, ratio * base["reference"], runs, name, series, MEAN,
+                              {"seed": "mean", "arrangements": len(runs)}))
+    return out
+
+
+def derived(records):
+    by = {series: [r["error"] for r in runs] for series, runs in _by_series(records).items()}
+    return [f"{series}: mean {100 * np.mean(e):+.1f} %" + (
+        f" +- {100 * np.std(e, ddof=1) / math.sqrt(len(e)):.1f} % (standard error, {len(e)} arrangements)"
+        if len(e) > 1 else "") + f", seeds {' / '.join(f'{100 * x:+.1f}' for x in e)} %" for series, e in by.items()]
 
 
 def figure(records, out_dir):
