@@ -64,6 +64,7 @@ CoupledFluid::CoupledFluid(MPI_Comm world, const CouplingConfig& c, const std::a
       mem_ = new lbm::MemCoupling(c.mem_walls == MemWalls::interpolated ? lbm::MemWalls::Interpolated
                                   : c.mem_walls == MemWalls::central    ? lbm::MemWalls::Central
                                                                          : lbm::MemWalls::Halfway);
+      mem_->set_cell_exchange(c.mem_cells);
       coupling_.reset(mem_);
       solver_->set_coupling(mem_);
     } else {

@@ -13,7 +13,7 @@ namespace {
 
 const char* const kKeywords =
     "dx nu rho tau dt every substeps collision precision les method mode torque buoyancy bc body_force init "
-    "init_velocity output u_max diagnostics solid_operator weighting subcells mem_walls hydrodynamic_radius shape "
+    "init_velocity output u_max diagnostics solid_operator weighting subcells mem_walls mem_cells hydrodynamic_radius shape "
     "profile pressure_drop bed_height lubrication lubrication_cutoff lubrication_min_gap balance";
 bool is_keyword(const std::string& word) {
   std::istringstream names(kKeywords);
@@ -250,6 +250,8 @@ void parse_keyword(const std::string& kw, ArgReader& in, CouplingConfig& c) {
         in.integer(kw, "an integer from 0 to 64 (samples per axis, 0 = closed-form estimate)", 0, 64));
   } else if (kw == "mem_walls") {
     c.mem_walls = static_cast<MemWalls>(in.choice(kw, "halfway, interpolated or central", kMemWallsNames));
+  } else if (kw == "mem_cells") {
+    c.mem_cells = in.yes_no(kw);
   } else if (kw == "hydrodynamic_radius") {
     // Up to +0.5 cells: the enlarged sphere stays within the ghost margin of 1.5 dx (ghost_cut_needed).
     const char* expects = "none, auto or a radius shift in cells from -1 to 0.5";
@@ -329,6 +331,8 @@ CouplingConfig parse_coupling_args(int narg, const char* const* arg) {
   if (seen.count("mem_walls") && c.method != Method::mem)
     throw CouplingError("keyword 'mem_walls' needs method mem (method psm sets its spheres with solid_operator "
                         "and weighting)");
+  if (seen.count("mem_cells") && c.method != Method::mem)
+    throw CouplingError("keyword 'mem_cells' needs method mem");
   if (seen.count("every") && seen.count("substeps")) throw CouplingError("give either 'every' or 'substeps', not both");
   for (const char* kw : {"lubrication_cutoff", "lubrication_min_gap"})
     if (seen.count(kw) && !c.lubrication)

@@ -51,7 +51,8 @@ std::string format_setup_summary(const SetupFacts& f) {
       << (c.mem_walls == MemWalls::interpolated ? " (Bouzidi et al.)"
           : c.mem_walls == MemWalls::central    ? " (central linear interpolation, Ginzburg & d'Humieres)"
                                                 : "")
-      << ", Wen et al. force, equilibrium refill of fresh cells\n";
+      << ", Wen et al. force, equilibrium refill of fresh cells"
+      << (c.mem_cells ? ", covered and fresh cells' momentum exchanged" : "") << "\n";
   else
     s << "partially saturated cells: weighting " << to_string(c.weighting) << ", solid operator "
       << to_string(c.solid_operator) << ", solid fraction "

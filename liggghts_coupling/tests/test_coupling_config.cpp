@@ -178,7 +178,7 @@ TEST(CouplingConfig, UnknownKeyword) {
   EXPECT_EQ(error_with({"viscosity", "1e-6"}),
             "unknown keyword 'viscosity'; valid keywords: dx nu rho tau dt every substeps collision precision les "
             "method mode torque buoyancy bc body_force init init_velocity output u_max diagnostics solid_operator "
-            "weighting subcells mem_walls hydrodynamic_radius shape profile pressure_drop bed_height lubrication "
+            "weighting subcells mem_walls mem_cells hydrodynamic_radius shape profile pressure_drop bed_height lubrication "
             "lubrication_cutoff lubrication_min_gap balance");
 }
 TEST(CouplingConfig, KeywordGivenTwice) {
@@ -315,6 +315,13 @@ TEST(CouplingConfig, MemWalls) {
   EXPECT_EQ(error_with({"method", "psm", "mem_walls", "halfway"}), psm);
   EXPECT_EQ(error_with({"method", "mem", "mem_walls", "halfway", "mem_walls", "interpolated"}),
             "keyword 'mem_walls' is given twice");
+}
+
+TEST(CouplingConfig, MemCells) {
+  EXPECT_FALSE(parse_with({"method", "mem"}).mem_cells);
+  EXPECT_TRUE(parse_with({"method", "mem", "mem_cells", "yes"}).mem_cells);
+  EXPECT_FALSE(parse_with({"mem_cells", "no", "method", "mem"}).mem_cells);
+  EXPECT_EQ(error_with({"mem_cells", "yes"}), "keyword 'mem_cells' needs method mem");
 }
 
 TEST(CouplingConfig, HydrodynamicRadius) {

@@ -30,7 +30,7 @@ const std::vector<std::string> kKeywords = {
     "dx",     "nu",          "rho",    "tau",        "dt",          "every",          "substeps",  "collision",
     "les",    "method",      "mode",   "torque",     "buoyancy",    "bc",             "body_force", "init",
     "init_velocity", "output", "u_max", "diagnostics", "solid_operator", "weighting", "subcells",
-    "mem_walls", "hydrodynamic_radius", "shape", "profile", "pressure_drop", "bed_height", "lubrication", "lubrication_cutoff",
+    "mem_walls", "mem_cells", "hydrodynamic_radius", "shape", "profile", "pressure_drop", "bed_height", "lubrication", "lubrication_cutoff",
     "lubrication_min_gap", "precision"};
 
 const std::vector<std::string> kAwkward = {

@@ -1,7 +1,8 @@
 """Drafting, kissing and tumbling of two spheres settling in a closed column (thesis 6.1.1), and one sphere alone in
 the same column. liggghts-lbm runs dkt.in: LIGGGHTS spheres (density ratio 1.14) under fix gravity and the fix's
 buoyancy, frictionless Hertz contact, integrated by nve/sphere, coupled by fix lbm_couple
-(method mem with interpolated walls; psm and mem's halfway walls beside it at d 8).
+(method mem with interpolated walls and the momentum of the cells a sphere covers and uncovers exchanged with it,
+`mem_cells yes`; the same walls without that exchange, psm and mem's halfway walls beside it at d 8).
 
     +---------+  zhi = 24 d        Closed box 6 d x 6 d x 24 d (walls on every face), fluid at rest.
     |         |                    Trailer at (3.05 d, 3 d, 21.5 d): 1.5 d above the leader, 0.05 d to the side
@@ -58,17 +59,22 @@ RATIO, GA = 1.14, 79.7
 EVERY = 20  # DEM steps per LBM step: the Hertz contact's Rayleigh time is ~7 DEM steps at d 8
 U0 = {8: 0.16, 12: 0.12}  # lattice sqrt(g d): Mach 0.14 / 0.10 of the drafting trailer
 KISS = 1.005  # centre distance over d that counts as kissing
-# mem's interpolated walls: with halfway walls the single sphere settled
-# 35 % slower at d 8, with psm 12 % slower (the medium runs single_d8_mem and single_d8_psm)
-COUPLING = "mem_interpolated"
-# The case's coupling and, beside it at d 8, the default (psm) and mem's halfway walls, by their names in
-# validation/couplings.py
-COUPLINGS = {"psm": {}, **couplings(COUPLING, "mem")}
+# mem's interpolated walls with the covered and uncovered cells' momentum exchanged with the sphere (mem_cells
+# yes). Without the exchange (mem_interpolated, beside it at d 8) the fluid a sphere covers at tau 0.52 moves at
+# 0.94 of the sphere's speed, the momentum lost and created at the covered and fresh cells is not seen by the sphere,
+# and the sphere settles ever faster with resolution (d 8 / 10 / 12 / 16: 0.391 / 0.397 / 0.430 / 0.440 sqrt(g d),
+# FeatFloWer 0.406); with halfway walls it settled 35 % slower at d 8, with psm 12 % slower (the medium runs
+# single_d8_mem and single_d8_psm)
+COUPLING = "mem_interpolated_cells"
+# The case's coupling and, beside it at d 8, the same walls without the cells' exchange, the default (psm) and
+# mem's halfway walls, by their names in validation/couplings.py
+COUPLINGS = {"psm": {}, **couplings(COUPLING, "mem_interpolated", "mem")}
 # (series, d, t_end[, column width in d[, coupling]]) per mode
 PLAN = {
     "quick": [("pair", 8, 21)],
     "medium": [("single", 8, 40), ("single", 8, 40, 12), ("pair", 8, 50), ("single", 12, 40), ("pair", 12, 50),
-               ("single", 8, 40, 6, "psm"), ("pair", 8, 50, 6, "psm"), ("single", 8, 40, 6, "mem")],
+               ("single", 8, 40, 6, "psm"), ("pair", 8, 50, 6, "psm"), ("single", 8, 40, 6, "mem"),
+               ("single", 8, 40, 6, "mem_interpolated"), ("pair", 8, 50, 6, "mem_interpolated")],
 }
 PLAN["full"] = PLAN["medium"]
 

@@ -104,7 +104,7 @@ void MemCoupling::map(const LocalGrid& grid, const std::uint8_t* wall, double* f
           const std::size_t k = grid.index(x, y, z);
           if (wall[k] || owner_[k] != kFluid) continue;
           owner_[k] = static_cast<std::int32_t>(n);
-          solid_.push_back({k, {x, y, z}, rigid_velocity(p, r)});
+          solid_.push_back({k, {x, y, z}, rigid_velocity(p, r), p.id});
           if (interior(grid, {x, y, z})) ++covered_interior_;
         }
   }
@@ -119,6 +119,7 @@ void MemCoupling::map(const LocalGrid& grid, const std::uint8_t* wall, double* f
     }
   const std::unordered_map<long long, double> ghost_density = share_densities(grid, wall, f, fresh_ghosts);
   for (const SolidCell* c : fresh) refill(grid, *c, wall, f, swapped, ghost_density);
+  if (exchange_cells_) exchange_cells(grid, f, swapped, fresh);
   for (const SolidCell* c : fresh) owner_[c->k] = kFluid;
   for (const SolidCell* c : fresh_ghosts) owner_[c->k] = kFluid;
   refilled_ += static_cast<long>(fresh.size());
@@ -235,6 +236,53 @@ std::unordered_map<long long, double> MemCoupling::share_densities(
   std::unordered_map<long long, double> shared;
   for (std::size_t k = 0; k + 1 < all.size(); k += 2) shared[static_cast<long long>(all[k])] = all[k + 1];
   return shared;
+}
+
+// The cells that changed sides at this mapping, on this rank's interior (after the refill, before the links; the
+// step's force starts here): a newly covered cell (solid now, fluid at the last mapping) gives its particle the
+// fluid momentum it held, sum c_i f_i of its own slots (in the swapped state slot inv(i) holds f*_i, the same
+// momentum: the collision keeps it); a fresh cell takes rho u_s, its refill's momentum, from the particle that
+// left it (found by id: the particles' order may change between mappings). Torque about the particle centre with
+// the cell centre as the arm. Measured (validation/dkt, one sphere in a periodic box, d = 12, tau 0.52, interpolated
+// walls): the covered cells held 0.94 rho u_s, so without this exchange the fluid gained 13 % of the sphere's net
+// weight in momentum that the sphere never lost; with it 5 %.
+void MemCoupling::exchange_cells(const LocalGrid& grid, const double* f, bool swapped,
+                                 const std::vector<const SolidCell*>& fresh) {
+  const std::size_t s = stride_;
+  if (was_solid_.size() != owner_.size()) was_solid_.assign(owner_.size(), 0);
+  for (const SolidCell& c : previous_) was_solid_[c.k] = 1;
+  const Int3 lo = grid.offset;
+  auto add = [&](std::size_t n, const Int3& l, const double j[3]) {
+    const Particle& p = particles_[n];
+    const double r[3] = {lo[0] + l[0] + 0.5 - p.x[0], lo[1] + l[1] + 0.5 - p.x[1], lo[2] + l[2] + 0.5 - p.x[2]};
+    double* fp = ft_.data() + 6 * n;
+    for (int d = 0; d < 3; ++d) fp[d] += j[d];
+    fp[3] += r[1] * j[2] - r[2] * j[1];
+    fp[4] += r[2] * j[0] - r[0] * j[2];
+    fp[5] += r[0] * j[1] - r[1] * j[0];
+  };
+  for (const SolidCell& c : solid_) {
+    if (was_solid_[c.k] || !interior(grid, c.local)) continue;
+    double j[3] = {0, 0, 0};
+    for (int i = 1; i < Q; ++i) {
+      const double v = f[(swapped ? inv[i] : i) * s + c.k];
+      j[0] += cx[i] * v;
+      j[1] += cy[i] * v;
+      j[2] += cz[i] * v;
+    }
+    add(static_cast<std::size_t>(owner_[c.k]), c.local, j);
+  }
+  for (const SolidCell& c : previous_) was_solid_[c.k] = 0;
+  if (fresh.empty()) return;
+  std::unordered_map<long, std::size_t> index;
+  for (std::size_t n = 0; n < particles_.size(); ++n) index.emplace(particles_[n].id, n);
+  for (const SolidCell* c : fresh) {
+    const auto it = index.find(c->id);
+    if (it == index.end()) continue;  // the particle left the lattice
+    const double rho = density(f, s, c->k);
+    const double j[3] = {-rho * c->us[0], -rho * c->us[1], -rho * c->us[2]};
+    add(it->second, c->local, j);
+  }
 }
 
 // Equilibrium at the solid velocity the cell had, with the mean density of its fluid neighbours (1 if it has

@@ -69,6 +69,10 @@ class MemCoupling : public ParticleCoupling {
   // Fresh cells refilled since construction, and the links of the last mapping (this rank).
   long refilled_cells() const { return refilled_; }
   std::size_t links() const { return links_.size(); }
+  // The momentum of the cells that change sides, exchanged with their particle (Aidun, Lu & Ding 1998, J. Fluid
+  // Mech. 373, 287; Wen et al. 2014, J. Comput. Phys. 266, 161): a cell the particle covers gives it the momentum of
+  // its fluid, a cell it uncovers (refilled at rho u_s) takes rho u_s from it. Off by default.
+  void set_cell_exchange(bool on) { exchange_cells_ = on; }
 
   // The solver's hooks: the plain fluid sweeps; before each sweep the mapping (map, then before an odd sweep the
   // refreshed ghosts and this step's links filled again); after it the bounce-back on the links (fill after an even
@@ -115,6 +119,7 @@ class MemCoupling : public ParticleCoupling {
     std::size_t k;
     Int3 local;
     std::array<double, 3> us;  // solid velocity at the cell centre
+    long id;                   // the owning particle's Particle::id (finds it again when the cell is uncovered)
   };
   std::unordered_map<long long, double> share_densities(const LocalGrid& grid, const std::uint8_t* wall,
                                                         const double* f,
@@ -122,6 +127,7 @@ class MemCoupling : public ParticleCoupling {
   void refill(const LocalGrid& grid, const SolidCell& c, const std::uint8_t* wall, double* f, bool swapped,
               const std::unordered_map<long long, double>& ghost_density) const;
   void accumulate(const double* f, double sign, std::size_t begin, std::size_t end);
+  void exchange_cells(const LocalGrid& grid, const double* f, bool swapped, const std::vector<const SolidCell*>& fresh);
   // Interpolated and central walls: the mass the links added this sweep (excess, this rank's) over the sum of w_i of all
   // links, over all ranks.
   double excess_per_weight(double excess) const;
@@ -136,6 +142,8 @@ class MemCoupling : public ParticleCoupling {
   double link_weights_ = 0;  // sum of w_i over this rank's links (the interpolated and central walls' mass correction)
   std::size_t covered_interior_ = 0;
   long refilled_ = 0;
+  bool exchange_cells_ = false;      // set_cell_exchange
+  std::vector<std::uint8_t> was_solid_;  // per padded cell, during exchange_cells: solid at the last mapping
 };
 
 }  // namespace lbm
