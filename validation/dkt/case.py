@@ -53,6 +53,14 @@ THESIS = {"pair": "qualitative only: two 10 mm spheres (1500 kg/m^3) 2 d apart d
                   "(Figure 6-1); no times or velocities reported",
           "single": "—"}
 DERIVED_TITLE = "Resolution"
+ADVICE = ("Run method mem with mem_walls interpolated and mem_cells yes: the pair kisses at 18.35 / 19.63 (+1.7 / +8.8 "
+          "%) and lies horizontal at 32.66 / 35.36 (-0.8 / +7.4 %) at d = 8 / 12. Without mem_cells the momentum of "
+          "the cells a sphere covers and uncovers is lost and created in the fluid unseen by the sphere (the covered "
+          "fluid moves at 0.94 of the sphere's speed at tau 0.52), an error that does not fall with resolution: one "
+          "sphere then settled at 0.391 / 0.397 / 0.430 / 0.440 sqrt(g d) at d = 8 / 10 / 12 / 16 (FeatFloWer 0.406) "
+          "and the pair kissed at +9.1 / +15.5 % (d 8 / 12). With mem_cells: 0.359 / 0.392 / 0.408 at d = 8 / 12 / 16 "
+          "(d 16 a one-off run, U0 0.16), rising towards the reference from below: d = 8 is under-resolved for the "
+          "single sphere (-11.5 % from FeatFloWer) although its pair kisses close to the reference.")
 
 DX = 1e-3  # m; dt_LB = 1 ms: lattice values read directly in SI
 RATIO, GA = 1.14, 79.7
