@@ -119,7 +119,9 @@ void MemCoupling::map(const LocalGrid& grid, const std::uint8_t* wall, double* f
     }
   const std::unordered_map<long long, double> ghost_density = share_densities(grid, wall, f, fresh_ghosts);
   for (const SolidCell* c : fresh) refill(grid, *c, wall, f, swapped, ghost_density);
-  if (exchange_cells_) exchange_cells(grid, f, swapped, fresh);
+  // Not at the first mapping of a run or after a restart: the particles were put there, they covered nothing.
+  if (exchange_cells_ && mapped_) exchange_cells(grid, f, swapped, fresh);
+  mapped_ = true;
   for (const SolidCell* c : fresh) owner_[c->k] = kFluid;
   for (const SolidCell* c : fresh_ghosts) owner_[c->k] = kFluid;
   refilled_ += static_cast<long>(fresh.size());

@@ -143,6 +143,7 @@ class MemCoupling : public ParticleCoupling {
   std::size_t covered_interior_ = 0;
   long refilled_ = 0;
   bool exchange_cells_ = false;      // set_cell_exchange
+  bool mapped_ = false;              // map() ran before (in this process)
   std::vector<std::uint8_t> was_solid_;  // per padded cell, during exchange_cells: solid at the last mapping
 };
 
