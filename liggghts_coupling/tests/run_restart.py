@@ -197,6 +197,14 @@ def mem_np2(ctx):
 
 
 @case
+def mem_cells_np2(ctx):
+    # Interpolated walls with the covered / uncovered cells' momentum exchanged (mem_cells): the mapping rebuilt
+    # after the restart exchanges nothing, the next one the same as run A's.
+    compare_continuation(ctx, 2, 2, SPHERES_ACROSS, " method mem mem_walls interpolated mem_cells yes",
+                         write="restart %d half.*.rst" % N)
+
+
+@case
 def psm_np1_to_np2(ctx):
     compare_continuation(ctx, 1, 2, SPHERES)
 
