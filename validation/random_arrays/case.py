@@ -4,7 +4,7 @@ the reference for suspensions and beds between the dilute limit and the packed b
 
     +-----------------+   periodic cube of side L, N ~ 54 spheres of diameter d, no two closer than d, held in
     |  o     o    o   |   place (mode one-way); a body force f along z on the fluid (its share 1 - B of each
-    |     o     o     |   cell) drives Re = U d / nu ~ 0.1; three arrangements (seeds) per solid fraction.
+    |     o     o     |   cell) drives Re = U d / nu ~ 0.1; 3-8 arrangements (seeds) per solid fraction.
     |  o    o      o  |   phi <= 0.3: random sequential addition (validation/hindered_settling/placement.py);
     +-----------------+   phi 0.4-0.6, above its jamming limit: an equilibrated hard-sphere fluid (hard_spheres.py).
 
@@ -22,7 +22,8 @@ porosity differs by the staircase or the fraction sampling; it is noted).
 Asserted (tolerance()) for mem (halfway and central walls) and bounce_back/B3 within Kozeny-Carman's scatter (and
 the staircase's bias, for the staircase couplings); the default noble/B2 and mem's interpolated walls (Bouzidi's
 rule, whose wall moves with tau: the tau series at phi 0.5) are recorded. Not allowed for: the fit's own accuracy against the simulations it was fitted to
-(not read in a source here), and the arrangement at ~54 spheres (three seeds show its spread).
+(not read in a source here). The arrangement at ~54 spheres moves F by ~4 % (one standard deviation): each
+series' result is the mean over its arrangements (derived_runs), asserted; single arrangements are recorded.
 """
 import functools
 import math
@@ -40,7 +41,8 @@ from validation.random_arrays.hard_spheres import hard_sphere_array
 TITLE = "fixed random arrays of spheres, Stokes flow; drag against Beetstra / van der Hoef, phi 0.1-0.6"
 DESCRIPTION = ("~54 spheres of d = 8 cells in a periodic cube (phi <= 0.3 placed by random sequential addition, "
                "phi 0.4-0.6 an equilibrated hard-sphere fluid made by Monte Carlo compression), held in place "
-               "(mode one-way), fluid driven along z by a body force at Re ~ 0.1, TRT, tau 0.8; three arrangements "
+               "(mode one-way), fluid driven along z by a body force at Re ~ 0.1, TRT, tau 0.8; three arrangements (eight "
+               "for mem_central at phi 0.4-0.6) "
                "per solid fraction. Quantity: the drag per sphere F = (1 - phi) d^2 / (18 phi k) in units of "
                "3 pi mu d U, from the permeability k = mu U / f (U superficial, f the body force). Series: solid "
                "fraction and coupling (the default noble/B2, bounce_back/B3, mem with halfway, central and "
@@ -51,13 +53,14 @@ REFERENCE = ("Beetstra, van der Hoef & Kuipers, AIChE J. 53 (2007) 489 (after va
              "[1/(1-phi) + 3 phi (1-phi) + 8.4 Re^-0.343] / [1 + 10^(3 phi) Re^(-(1+4 phi)/2)]")
 THESIS = {}
 ADVICE = ("For suspensions and beds between phi 0.1 and 0.6 at d = 8: method mem with mem_walls central (+3.3 / +4.9 / "
-          "-0.7 / -1.5 / -8.4 / -9.8 % from Beetstra et al. at phi 0.1 ... 0.6, means of three arrangements; "
-          "within 1.5 % of itself from tau 0.6 to 1.0; at d ~12 +1.0 / -5.5 / -3.2 % at phi 0.4 / 0.5 / 0.6, the same "
-          "arrangements scaled) or halfway walls (+5.3 / +7.1 / +0.9 / -0.5 / -8.5 / "
+          "-0.7 / -1.7 / -4.4 / -11.4 % from Beetstra et al. at phi 0.1 ... 0.6, means of three arrangements, eight "
+          "from phi 0.4 (standard error 1.2-1.5 %); "
+          "within 1.5 % of itself from tau 0.6 to 1.0; at d ~12 +0.6 / -0.9 / -5.3 % at phi 0.4 / 0.5 / 0.6, the same "
+          "eight arrangements scaled: the phi 0.6 deficit falls as 1/d^2, 11.4 (8/12)^2 = 5.1) or halfway walls (+5.3 / +7.1 / +0.9 / -0.5 / -8.5 / "
           "-12.2 %, independent of tau); bounce_back/B3 for fixed arrays up to phi 0.4. mem's interpolated walls "
           "(Bouzidi's rule) move with tau: -18 / -24 % at phi 0.5 / 0.6 and tau 0.8, -9 ... -22 % at phi 0.5 from "
           "tau 0.6 to 1.0. The default noble/B2 leaks more with phi (-7 % at 0.1, -52 % at 0.5, -66 % at 0.6). "
-          "With ~54 spheres the arrangement alone moves F by +-5 %: average several. The wall times in the table "
+          "With ~54 spheres the arrangement alone moves F by ~4 % (one standard deviation): average several. The wall times in the table "
           "are from a shared, loaded machine; the plot's cost is cell updates.")
 DERIVED_TITLE = "Spread over the arrangements"
 
