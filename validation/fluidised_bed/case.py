@@ -59,7 +59,8 @@ ADVICE = ("method mem runs a bed of 150 free spheres (rho' 2, tau 0.55, d = 8) i
           "0.46 for 0.42) and its dP 20 % lower (hysteresis). The plateau assertion fails on that. Put the "
           "distributor close to the inlet: with one diameter of free fluid below it the inflow gathered into the "
           "channel (plateau 0.84 instead of 0.93, packed k +12.5 %). Lubrication and friction 0.1 did not stop the "
-          "channel; whether a wider column does is not yet known.")
+          "channel, nor does a 6 d column (--full: plateau 0.94, 0.92 of the weight at 3.8 u_mf, 0.92 / 0.82 on the way "
+          "down).")
 
 DX, DT = 1e-3, 1e-3  # m, s: a lattice velocity is 1 m/s, a lattice pressure 1000 Pa
 RHO_F, RHO_P = 1000.0, 2000.0
