@@ -197,7 +197,7 @@ struct Bgk {
 // Lambda = (tau+ - 1/2)(tau- - 1/2); with LES the even rate follows the eddy viscosity, Lambda is kept.
 // In float (shifted g) the rest population's equilibrium and source are what the moving ones leave of drho and
 // of 0: the float weights do not sum exactly (sum w_i, sum w_i c_i c_i), which otherwise gains ~rho u^2 2^-24
-// of mass per cell and step (2e-9 of a swirl's mass in 1000 steps; 1e-11 with it). ----
+// of mass per cell and step (2e-9 of a swirl's mass in 1000 steps; with it 1.9e-10, the round-off's random walk). ----
 template <class Force, class Les, class T = double>
 struct Trt {
   using value_type = T;
