@@ -16,4 +16,7 @@ add_test(NAME validation_case_protocol
          COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                  ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_case_protocol.py)
 set_tests_properties(validation_drag_references validation_blockage validation_tolerance_bands
-                     validation_case_protocol PROPERTIES LABELS validation TIMEOUT 60)
+                     PROPERTIES LABELS validation TIMEOUT 60)
+# The protocol test builds every mode's runs, random_arrays' 24 hard-sphere arrangements among them (~50 s on one
+# idle core; CI shares the cores with other tests)
+set_tests_properties(validation_case_protocol PROPERTIES LABELS validation TIMEOUT 240)
