@@ -6,7 +6,6 @@
 // (Ginzburg, d'Humieres & Kuzmin 2010); the even ghost moments (e, epsilon, pi) with d'Humieres' 1.19 / 1.4 / 1.4,
 // which damps them strongly and buys stability near tau = 1/2.
 #include <array>
-
 #include <type_traits>
 
 #include "kernels/collision.h"

@@ -97,7 +97,7 @@ void sweep(const SweepArgs& a, const Collision& collide) {
 // not per cell.
 struct Sweeps {
   std::function<void(const SweepArgs&)> even, odd;
-  std::string name;  // e.g. "trt+guo" ("trt+guo+float" in single precision), printed in summaries and by the benchmark
+  std::string name;  // e.g. "trt+guo", "trt+guo+float", "mrt+float-storage"; printed in summaries and by lbm-bench
 };
 
 // Float storage: "+float" where the operator computes in float too, "+float-storage" where it computes in double.
