@@ -10,7 +10,7 @@ COUPLINGS = {
     "bounce_back_step": {"solid_operator": "bounce_back", "weighting": "step"},
     "bounce_back_B3": {"solid_operator": "bounce_back", "weighting": "B3"},
     "mem": {"method": "mem"},
-    "mem_interpolated": {"method": "mem", "mem_walls": "interpolated"},
+    "mem_interpolated": {"method": "mem", "mem_walls": "interpolated", "mem_cells": "no"},
     "mem_interpolated_cells": {"method": "mem", "mem_walls": "interpolated", "mem_cells": "yes"},
     "mem_central": {"method": "mem", "mem_walls": "central"},
 }

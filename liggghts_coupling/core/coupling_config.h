@@ -78,7 +78,7 @@ struct CouplingConfig {
   Weighting weighting = Weighting::B2;
   int subcells = 8;             // sub-cell samples per axis for the solid fraction; 0: closed-form estimate
   MemWalls mem_walls = MemWalls::halfway;
-  bool mem_cells = false;       // method mem: the covered / uncovered cells' momentum exchanged with the particle
+  bool mem_cells = true;        // method mem: the covered / uncovered cells' momentum exchanged with the particle
   HydroRadius hydrodynamic_radius = HydroRadius::none;
   double radius_shift = 0;      // [cells], with HydroRadius::shift
   // How the fluid sees a multisphere body: the union of its spheres (no templates), or one of its voxel templates,

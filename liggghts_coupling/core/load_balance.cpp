@@ -10,10 +10,10 @@
 namespace liggghts_coupling {
 
 // Per covered cell and LBM step on top of the plain update (scripts/bench-couple --scene suspension bed small
-// --method psm mem, 1 rank, 2026-12-24; the plain update 31-39 ns): psm's mapping and solid cells 114-199 ns,
-// 2.9-5.8 plain updates (the bed's spheres at rest reuse the cell cache: the low end); mem's mapping and links per
-// cell a sphere holds 346-512 ns, 9.6-16.7 plain updates.
-double covered_cell_cost(Method method) { return method == Method::mem ? 15.0 : 5.0; }
+// --method psm mem, 1 rank, idle machine, 2026-12-24 16:14 UTC; the plain update 28-37 ns): psm's mapping and
+// solid cells 136-242 ns, 3.7-6.5 plain updates (the bed's spheres at rest reuse the cell cache: the low end);
+// mem's mapping and links per cell a sphere holds 206-409 ns, 7.1-14.0 plain updates.
+double covered_cell_cost(Method method) { return method == Method::mem ? 10.0 : 5.0; }
 
 std::vector<double> covered_per_plane(int planes, bool periodic, const std::vector<SphereExtent>& spheres) {
   constexpr double kPi = 3.14159265358979323846;

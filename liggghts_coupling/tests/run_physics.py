@@ -428,8 +428,10 @@ def rank_independence(ctx):
 
 @case
 def rank_independence_mem(ctx):
-    # mem's links are found and summed per rank, its wall rule's mass correction reduced over the ranks: the same
-    # round-off bound as psm's (measured: the same positions to the bit on 1, 2 and 4 ranks).
+    # mem's links are found and summed per rank, its wall rule's mass correction reduced over the ranks, and the
+    # covered and fresh cells' momentum exchanged (mem_cells, the default) by the rank that holds the cell, a fresh
+    # cell with the nearest image of its particle (sphere 3 crosses the periodic face): the same round-off bound as
+    # psm's (measured 1e-17 m; 5.9e-10 m when a fresh cell went to the first image found).
     trajectories_on_1_2_4_ranks(ctx, "method mem mem_walls central")
 
 

@@ -318,7 +318,7 @@ TEST(CouplingConfig, MemWalls) {
 }
 
 TEST(CouplingConfig, MemCells) {
-  EXPECT_FALSE(parse_with({"method", "mem"}).mem_cells);
+  EXPECT_TRUE(parse_with({"method", "mem"}).mem_cells);  // the default
   EXPECT_TRUE(parse_with({"method", "mem", "mem_cells", "yes"}).mem_cells);
   EXPECT_FALSE(parse_with({"mem_cells", "no", "method", "mem"}).mem_cells);
   EXPECT_EQ(error_with({"mem_cells", "yes"}), "keyword 'mem_cells' needs method mem");

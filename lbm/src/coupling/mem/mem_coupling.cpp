@@ -276,14 +276,28 @@ void MemCoupling::exchange_cells(const LocalGrid& grid, const double* f, bool sw
   }
   for (const SolidCell& c : previous_) was_solid_[c.k] = 0;
   if (fresh.empty()) return;
-  std::unordered_map<long, std::size_t> index;
+  // A particle near a periodic face is here twice or more (its images share the id): the cell goes to the nearest
+  // one, whose centre is the torque's arm. (The first one found gave an arm a box length long: 1 and 2 ranks, whose
+  // images differ, then disagreed.)
+  std::unordered_multimap<long, std::size_t> index;
   for (std::size_t n = 0; n < particles_.size(); ++n) index.emplace(particles_[n].id, n);
   for (const SolidCell* c : fresh) {
-    const auto it = index.find(c->id);
-    if (it == index.end()) continue;  // the particle left the lattice
+    const auto [first, last] = index.equal_range(c->id);
+    if (first == last) continue;  // the particle left the lattice
+    std::size_t nearest = first->second;
+    double best = -1;
+    for (auto it = first; it != last; ++it) {
+      const Particle& p = particles_[it->second];
+      double d2 = 0;
+      for (int d = 0; d < 3; ++d) {
+        const double r = lo[d] + c->local[d] + 0.5 - p.x[d];
+        d2 += r * r;
+      }
+      if (best < 0 || d2 < best) best = d2, nearest = it->second;
+    }
     const double rho = density(f, s, c->k);
     const double j[3] = {-rho * c->us[0], -rho * c->us[1], -rho * c->us[2]};
-    add(it->second, c->local, j);
+    add(nearest, c->local, j);
   }
 }
 
