@@ -6,7 +6,7 @@ import time
 
 from .cases import CASE_ORDER, ROOT, load_case, results_dir, work_dir
 from .report import fmt_err, fmt_ref, fmt_tol, write_report
-from .results import json_path, retolerance, with_kept_runs, write_case
+from .results import json_path, recorded_seconds, retolerance, with_kept_runs, write_case
 from .run import program_of, run_one
 
 DESCRIPTION = """Runs the validation cases (validation/<case>/case.py) at the settings of a mode, compares each run
@@ -35,6 +35,9 @@ def parse(argv=None):
                     help="storage of the fluid's populations (float: results in <results>/float/, the runs with "
                     "method mem left out; the double report then compares the two); default: %(default)s")
     ap.add_argument("--report-only", action="store_true", help="rebuild REPORT.md and the PNGs from the JSON files")
+    ap.add_argument("--evaluate-only", action="store_true", help="run no program: evaluate the runs' folders of "
+                    "an earlier run of this mode again (after a change of a case's analysis or tolerances); the "
+                    "records keep the wall time recorded in the case's JSON")
     ap.add_argument("--runs", default="", help="comma-separated run names: run only these; their records replace "
                     "the ones of the same name in the case's JSON, the others are kept")
     ap.add_argument("cases", nargs="*", help="case names (default: all): " + " ".join(CASE_ORDER))
@@ -83,7 +86,7 @@ def main(argv=None):
     only = set(filter(None, args.runs.split(",")))
     exes = {"lbm-run": args.lbm_run, "liggghts-lbm": args.liggghts_lbm}
     for program in sorted({program_of(r) for _, c in plan for r in c.runs(mode)}):
-        if not os.access(exes[program], os.X_OK):
+        if not args.evaluate_only and not os.access(exes[program], os.X_OK):
             ap.error(f"{exes[program]} not found: build it first (ninja -C build {program})")
 
     def selected(case):
@@ -97,9 +100,15 @@ def main(argv=None):
     t_start = time.time()
     for name, case in plan:
         records = []
+        recorded = recorded_seconds(json_path(out_dir, name)) if args.evaluate_only else {}
         for run in selected(case):
             k += 1
-            recs = run_one(name, case, run, mode, work_dir(mode, args.precision), exes, mpirun, args.precision)
+            if args.evaluate_only and run["name"] not in recorded:
+                print(f"{name} {run['name']}: not in {json_path(out_dir, name)}, not evaluated")
+                crashed = True
+                continue
+            recs = run_one(name, case, run, mode, work_dir(mode, args.precision), exes, mpirun, args.precision,
+                           recorded.get(run["name"]))
             if recs is None:
                 crashed = True
                 continue

@@ -38,6 +38,14 @@ def json_path(out_dir, name):
     return os.path.join(out_dir, f"{name}.json")
 
 
+def recorded_seconds(path):
+    """{run name: wall seconds} of the runs stored in a case's JSON ({} when there is none)."""
+    if not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        return {r["name"]: r["wall_seconds"] for r in json.load(f)["runs"]}
+
+
 def with_kept_runs(path, case, mode, records, only):
     """After --runs: the new records and the stored runs that were not re-run, in the order of the case's plan."""
     if not (only and os.path.exists(path)):

@@ -34,20 +34,19 @@ def with_precision(scene, program, precision):
                      for c, line in zip(command, lines)) + "\n"
 
 
-def run_one(case_name, case, run, mode, work_root, exes, mpirun, precision="double"):
-    """The run's records, one per quantity its evaluation returns, or None when the program fails or its output
-    cannot be evaluated (the message printed); [] when the run cannot be made in `precision` (with_precision)."""
-    work = os.path.join(work_root, case_name, run["name"])
+def scene_of(case_name, run, precision):
+    """The run's input file, filled in; None when the run cannot be made in `precision` (with_precision)."""
+    with open(os.path.join(case_dir(case_name), run["template"])) as f:
+        scene = string.Template(f.read()).substitute({k: str(v) for k, v in run["params"].items()})
+    return with_precision(scene, program_of(run), precision)
+
+
+def execute(run, work, scene, exes, mpirun):
+    """Runs the program on `scene` in a fresh folder `work`: its wall seconds, or None when it fails."""
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     program = program_of(run)
     input_name, command_of = PROGRAMS[program]
-    with open(os.path.join(case_dir(case_name), run["template"])) as f:
-        scene = string.Template(f.read()).substitute({k: str(v) for k, v in run["params"].items()})
-    scene = with_precision(scene, program, precision)
-    if scene is None:
-        print(f"{case_name} {run['name']}: not run in {precision} (fix lbm_couple keeps method mem in double)")
-        return []
     with open(os.path.join(work, input_name), "w") as f:
         f.write(scene)
     cmd = mpirun + ["-np", str(run["ranks"])] + command_of(exes[program])
@@ -59,6 +58,28 @@ def run_one(case_name, case, run, mode, work_root, exes, mpirun, precision="doub
     if p.returncode != 0:
         print(f"{program} failed (exit {p.returncode}) in {work}:\n{(p.stdout + p.stderr)[-2000:]}")
         return None
+    return seconds
+
+
+def run_one(case_name, case, run, mode, work_root, exes, mpirun, precision="double", recorded_seconds=None):
+    """The run's records, one per quantity its evaluation returns, or None when the program fails or its output
+    cannot be evaluated (the message printed); [] when the run cannot be made in `precision` (with_precision).
+    With recorded_seconds (--evaluate-only) the program is not run: the output left in the run's folder is
+    evaluated again and the records keep the wall time the run took then."""
+    work = os.path.join(work_root, case_name, run["name"])
+    if recorded_seconds is not None:
+        if not os.path.isdir(work):
+            print(f"{case_name} {run['name']}: no folder {work} to evaluate (run it first)")
+            return None
+        seconds = recorded_seconds
+    else:
+        scene = scene_of(case_name, run, precision)
+        if scene is None:
+            print(f"{case_name} {run['name']}: not run in {precision} (fix lbm_couple keeps method mem in double)")
+            return []
+        seconds = execute(run, work, scene, exes, mpirun)
+        if seconds is None:
+            return None
     nx, ny, nz = run["size"]
     try:
         results = case.evaluate(run, work)
