@@ -44,6 +44,9 @@ def parse(argv):
                     help="candidate cells per diameter (default 6 8 10 12 16 20 24 32)")
     ap.add_argument("--kernel", default="trt", help="collision kernel of the throughput figures: bgk, trt, "
                     "mrt, trt+guo (body force), trt+les (default trt)")
+    ap.add_argument("--precision", choices=("double", "float"), default="double", help="fix lbm_couple's storage "
+                    "of the populations: float halves their memory and, for trt, doubles the sweep's speed (not with "
+                    "method mem; default double)")
     ap.add_argument("--max-mach", type=positive, default=0.1, help="Mach number of --velocity (default 0.1)")
     ap.add_argument("--tau-max", type=positive, default=1.0, help="largest tau chosen (default 1)")
     ap.add_argument("--tau", type=positive, help="fix tau instead (then the Mach number follows)")
@@ -64,6 +67,8 @@ def parse(argv):
         ap.error("--particles must be >= 0 and --ranks >= 1")
     if a.method is None:
         a.method = "mem" if a.bed else "psm"
+    if a.precision == "float" and a.method == "mem":
+        ap.error("--precision float needs --method psm (fix lbm_couple keeps method mem in double)")
     if a.tau is not None and a.tau <= 0.5:
         ap.error("--tau must be above 1/2 (the viscosity is c_s^2 (tau - 1/2))")
     return a
@@ -97,7 +102,7 @@ def plan_row(a, d_cells, u, model, rates):
     cells = math.prod(lat.shape)
     covered = a.particles * cost.covered_cells_per_sphere(d_cells, method=a.method)
     procs = cost.best_procs(lat.shape, a.ranks)
-    row = dict(d=d_cells, lat=lat, cells=cells, procs=procs, memory=cost.memory_bytes(lat.shape, procs, covered))
+    row = dict(d=d_cells, lat=lat, cells=cells, procs=procs, memory=cost.memory_bytes(lat.shape, procs, covered, a.precision))
     row["cell_re"] = u * lat.dx / a.nu
     row["coupling"] = lattice.dem_ratio(lat.dt, a.dem_dt) if a.dem_dt else None
     row["steps"] = math.ceil(a.time / lat.dt) if a.time else None
@@ -141,7 +146,9 @@ def main(argv=None):
             if a.case:
                 raise
             print("lbm-plan: no expected error: %s" % e)
-        rates = cost.rates(cost.load_throughput(a.throughput), a.ranks, a.kernel, a.method)
+        throughput = cost.load_throughput(a.throughput)
+        a.kernel = cost.kernel_name(a.kernel, a.precision, throughput)
+        rates = cost.rates(throughput, a.ranks, a.kernel, a.method)
     except (OSError, ValueError, KeyError) as e:
         print("lbm-plan: error: %s" % e, file=sys.stderr)
         return 2

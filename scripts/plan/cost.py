@@ -22,6 +22,8 @@ DEFAULT_THROUGHPUT = os.path.join(HERE, "throughput.json")
 # origin, one ghost layer per side (lbm/include/lbm/core/grid.h).
 BYTES_PER_CELL = 19 * 8 + 1 + 4
 BYTES_PER_COVERED_CELL = 80 + 32 + 4
+# fix lbm_couple precision float: the populations in 4 B each
+BYTES_PER_CELL_FLOAT = 19 * 4 + 1 + 4
 
 
 def covered_cells_per_sphere(d_cells, subcells=8, method="psm"):
@@ -59,9 +61,23 @@ def padded_cells(shape, procs):
     return (math.ceil((8 + nx + 1) / 8) * 8) * (ny + 2) * (nz + 2)
 
 
-def memory_bytes(shape, procs, covered):
+def memory_bytes(shape, procs, covered, precision="double"):
     ranks = procs[0] * procs[1] * procs[2]
-    return padded_cells(shape, procs) * BYTES_PER_CELL * ranks + covered * BYTES_PER_COVERED_CELL
+    per_cell = BYTES_PER_CELL_FLOAT if precision == "float" else BYTES_PER_CELL
+    return padded_cells(shape, procs) * per_cell * ranks + covered * BYTES_PER_COVERED_CELL
+
+
+def kernel_name(kernel, precision, throughput):
+    """The throughput file's name of `kernel` in `precision`: float storage is measured as "trt+float" where the
+    collision computes in float and as "bgk+float-storage" where it computes in double (lbm-bench's names)."""
+    if precision == "double":
+        return kernel
+    names = {r["kernel"] for r in throughput["fluid"]}
+    for name in (kernel + "+float", kernel + "+float-storage"):
+        if name in names:
+            return name
+    raise ValueError("throughput file has no float figure for kernel %s (scripts/bench-couple --throughput "
+                     "measures both precisions)" % kernel)
 
 
 def load_throughput(path=None):

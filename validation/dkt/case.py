@@ -71,8 +71,8 @@ KISS = 1.005  # centre distance over d that counts as kissing
 # yes). Without the exchange (mem_interpolated, beside it at d 8) the fluid a sphere covers at tau 0.52 moves at
 # 0.94 of the sphere's speed, the momentum lost and created at the covered and fresh cells is not seen by the sphere,
 # and the sphere settles ever faster with resolution (d 8 / 10 / 12 / 16: 0.391 / 0.397 / 0.430 / 0.440 sqrt(g d),
-# FeatFloWer 0.406); with halfway walls it settled 35 % slower at d 8, with psm 12 % slower (the medium runs
-# single_d8_mem and single_d8_psm)
+# FeatFloWer 0.406); with halfway walls (and the exchange, the default) it settled 44 % slower at d 8 (35 % without
+# the exchange), with psm 12 % slower (the medium runs single_d8_mem and single_d8_psm)
 COUPLING = "mem_interpolated_cells"
 # The case's coupling and, beside it at d 8, the same walls without the cells' exchange, the default (psm) and
 # mem's halfway walls, by their names in validation/couplings.py

@@ -149,18 +149,23 @@ def evaluate_bed(run, work):
         "Re_mf": f"{u_mf * d / nu:.3f}",
         "Ergun at the interior eps": f"{ergun_u_mf(onset['eps_in'], d, nu, rho, C.RHO_P, C.G):.5g} m/s",
         "Wen-Yu": f"{wen_yu_u_mf(d, nu, rho, C.RHO_P, C.G):.5g} m/s"}))
+    # Richardson & Zaki's form U = u_t eps^n is that of a homogeneous suspension: its voidage is the interior
+    # planes' (from one diameter above the distributor to one below the top), not the whole bed's from its height,
+    # which also counts the diffuse free surface and any gap below a lifted plug (recorded beside it)
     for x in lv:
         if x["up"] and x in fluid:
             eps_rz = richardson_zaki_voidage(x["u"], u_t, re_t)
             k_yk, n_yk = yin_koch_fit(re_t)
             eps_yk = (x["u"] / (k_yk * u_t)) ** (1 / n_yk)
-            results.append(dict(quantity=f"{C.VOIDAGE}{x['u']:g}", value=x["eps_bed"], reference=eps_rz,
-                                error=x["eps_bed"] / eps_rz - 1, extra={
+            results.append(dict(quantity=f"{C.VOIDAGE}{x['u']:g}", value=x["eps_in"], reference=eps_rz,
+                                error=x["eps_in"] / eps_rz - 1, extra={
                                     "U/u_mf": f"{x['u'] / u_mf:.2f}", "z50 drift": f"{x['z50_drift'] * 1e3:+.2f} mm "
-                                    "over the window", "eps (interior planes)": f"{x['eps_in']:.4f}",
+                                    "over the window",
+                                    "eps (whole bed, height from the median)": f"{x['eps_bed']:.4f} "
+                                    f"({100 * (x['eps_bed'] / eps_rz - 1):+.1f} % from RZ)",
                                     "RZ": f"u_t {u_t:.5g} m/s, Re_t {re_t:.3g}, n {richardson_zaki_n(re_t):.3f}",
                                     "Yin & Koch": f"U = {k_yk:.3f} u_t eps^{n_yk:.2f}: eps {eps_yk:.4f} (ours "
-                                    f"{100 * (x['eps_bed'] / eps_yk - 1):+.1f} %)",
+                                    f"{100 * (x['eps_in'] / eps_yk - 1):+.1f} %)",
                                     "channel": f"{x['channel']:.1f}"}))
     down = {x["u"]: x for x in lv if not x["up"] and x["u"] < u_mf}
     pairs = [(x, down[x["u"]]) for x in up_packed if x["u"] in down]

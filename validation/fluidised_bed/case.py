@@ -24,7 +24,10 @@ Quantities (evaluate() in analysis.py):
     definition of Ergun's u_mf; the notes give it at the measured plateau too), against Ergun's u_mf at the bed's
     voidage eps = 1 - N V / (A H) at the last packed level, H = 2 (median height - distributor).
   - bed voidage at each ascending fluidised level against Richardson & Zaki's fluidisation form U = u_t eps^n
-    (d/D = 0; u_t the unbounded terminal velocity from Schiller & Naumann, n(Re_t) as printed).
+    (d/D = 0; u_t the unbounded terminal velocity from Schiller & Naumann, n(Re_t) as printed): the voidage of the
+    bed's interior planes (one diameter from the distributor and from the bed top, as the permeability's), the
+    homogeneous suspension the form describes; the whole bed's, 1 - N V / (A H), in the notes: it also counts the
+    diffuse free surface and any gap below a lifted plug.
   - recorded: the hysteresis (descending packed levels' dP over the ascending ones' at the same U, and their
     voidages), the bottom layer's rise (its mean height over its start, in d), the hydrodynamic force over W.
 The lattice pressure drop of the bed is (rho_p/rho_f - 1)(1 - eps) g H ~ 0.009 in lattice units (the fix's bed load
@@ -48,19 +51,21 @@ REFERENCE = ("Plateau: the bed's buoyant weight per area, N (rho_p - rho_f) V g 
              "simulated voidage (Kunii & Levenspiel 1991). Expansion: Richardson & Zaki 1954, U = u_t eps^n, "
              "d/D = 0, u_t from Schiller & Naumann 1933.")
 THESIS = {}
-ADVICE = ("method mem runs a bed of 150 free spheres (rho' 2, tau 0.55, d = 8) in contact stably through 12 "
-          "velocity levels (Mach <= 0.10). Packed (5 d x 5 d, 150 spheres, lattice eps 0.396 inside): k +6.2 % from "
-          "Kozeny-Carman (Ergun's 150: -11 %), linear in U to 0.7 u_mf; u_mf 1.06 mm/s, -10.9 % from Ergun's at the "
-          "bed's eps 0.422. Fluidised: dP A / W = 0.995 / 0.999 at 1.2 / 1.9 u_mf, the bottom layer lifts (up to "
-          "0.57 d) and the bed expands 18 % more than Richardson & Zaki (k = 1, n 3.34) predict, 6-8 % more than "
-          "Yin & Koch's resolved-suspension fit; at 2.8 and 3.8 u_mf the flow opens a channel (the fastest column "
-          "3-6x the mean velocity) and part of the bed rests on the distributor: dP A / W 0.964 / 0.956, and 0.79 "
-          "/ 0.73 on the way back down at 1.9 / 1.2 u_mf (the channel stays); the defluidised bed is looser (eps "
-          "0.46 for 0.42) and its dP 20 % lower (hysteresis). The plateau assertion fails on that. Put the "
+ADVICE = ("method mem (with mem_cells, the default: the covered and fresh cells' momentum exchanged) runs a bed of "
+          "150 free spheres (rho' 2, tau 0.55, d = 8) in contact stably through 12 velocity levels (Mach <= 0.10). "
+          "Packed (5 d x 5 d, 150 spheres, lattice eps 0.396 inside): k +6.2 % from Kozeny-Carman (Ergun's 150: "
+          "-11 %), linear in U to 0.7 u_mf; u_mf 1.06 mm/s, -10.9 % from Ergun's at the bed's eps 0.422. "
+          "Fluidised: dP A / W = 0.995 / 1.000 at 1.2 / 1.9 u_mf, the bottom layer lifts and the interior expands "
+          "as Richardson & Zaki (k = 1, n 3.34) predict, +1.3 / +1.4 / +4.9 % in eps at 1.9 / 2.8 / 3.8 u_mf "
+          "(the whole bed from its median height +18 / +19 / +8 %: it counts the diffuse top); at 2.8 and 3.8 "
+          "u_mf the flow opens a channel (the fastest column ~4x the mean velocity) and part of the bed rests on "
+          "the distributor: dP A / W 0.978 / 0.973, and 0.84 / 0.80 on the way back down at 1.9 / 1.2 u_mf (the "
+          "channel stays, 7x); the defluidised bed is looser (eps 0.46 for 0.42) and its dP 21 % lower "
+          "(hysteresis). The plateau assertion fails on that (0.948; 0.928 without mem_cells). Put the "
           "distributor close to the inlet: with one diameter of free fluid below it the inflow gathered into the "
           "channel (plateau 0.84 instead of 0.93, packed k +12.5 %). Lubrication and friction 0.1 did not stop the "
-          "channel, nor does a 6 d column (--full: plateau 0.94, 0.92 of the weight at 3.8 u_mf, 0.92 / 0.82 on the way "
-          "down).")
+          "channel, nor does a 6 d column (--full: plateau 0.92, 0.95 of the weight at 3.8 u_mf, 0.87 / 0.76 on "
+          "the way down; its bed lifts as a plug at 1.9 u_mf, the interior still packed).")
 
 DX, DT = 1e-3, 1e-3  # m, s: a lattice velocity is 1 m/s, a lattice pressure 1000 Pa
 RHO_F, RHO_P = 1000.0, 2000.0
@@ -184,10 +189,11 @@ def tolerance(run, mode, quantity):
         # Richardson & Zaki's fit scatter, worst 6.75 % in U -> 2 % in eps (n ~ 3.3); resolved random suspensions
         # settle with k = 0.86 ... 0.92 (Yin & Koch 2007) below RZ's k = 1, so a resolved bed expands more, by
         # k^(-1/n) - 1 = +2.5 ... +4.7 %: the band's centre is 0 ... +0.05; the sphere's radius (+-0.2 cells,
-        # drag ~ a at Re < 1, 2.5 %, / n) 1 %; the bed's height from its median, H = 2 (z_50 - z_d), uncertain by
-        # 0.25 d of ~6 d: 4 % of (1 - eps), 4 % of eps at eps 0.5. Not steady: no allowance (the notes give the drift).
+        # drag ~ a at Re < 1, 2.5 %, / n) 1 %; the interior planes' solid fraction, a window's time mean over the
+        # ~100 spheres between bounds set by the median height (+-0.25 d of a ~4 d interior in a bed whose voidage
+        # grows towards its top): 4 % of eps. Not steady: no allowance (the notes give the drift).
         return (-0.07, 0.12), "-0.07 ... +0.12: RZ scatter 0.02 + resolved k < 1 (0 ... +0.05) + radius 0.01 + " \
-            "height from the median 0.04"
+            "interior planes' sampling and bounds 0.04"
     return None, "recorded"
 
 

@@ -18,7 +18,7 @@ Measured from the thermo rows (every THERMO DEM steps: the gap z - r and the ver
   speed before the wall slows the sphere, as the experiments measure it from the trajectory before the impact;
 - v_out, the rebound velocity: the upward speed when the sphere is back 0.1 d above the wall after the first
   contact, out of the film where the departure's lubrication brakes it (0 if it never gets there: no rebound).
-  The largest upward speed, as the contact ends, is before that braking (St 27: 0.78 e_dry against 0.38 at
+  The largest upward speed, as the contact ends, is before that braking (St 27: 0.77 e_dry against 0.35 at
   0.1 d): in the notes;
 - e_eff = v_out / v_in, given over the contact model's own restitution E_DRY (Gondret et al.'s master curve is
   e / e_max, e_max the dry value; the wet-to-dry ratio does not depend on the material's own e_max);
@@ -64,12 +64,11 @@ REFERENCE = ("Joseph, Zenit, Hunt & Rosenwinkel 2001, J. Fluid Mech. 433, 329 (a
              "asymptote'), the rise with St.")
 THESIS = {}
 ADVICE = ("Use lubrication yes for collisions in a liquid: with it (method mem, halfway walls, tau 0.61) the sphere "
-          "at St 4.4 creeps into contact (lift-off 0.009 / 0.006 e_dry v_in at d 8 / 12), touches once and rests, "
-          "as below the St ~ 10 of the experiments; e_eff / e_dry rises to 0.38 at St 27, 0.88 / 0.87 at St 145 "
+          "at St 4.4 creeps into contact (lift-off 0.010 / 0.008 e_dry v_in at d 8 / 12), touches once and rests, "
+          "as below the St ~ 10 of the experiments; e_eff / e_dry rises to 0.35 at St 27, 0.88 / 0.87 at St 145 "
           "and 0.96 / 0.96 at St 594 (d 8 / 12: the resolution moves it by 1 %). Without it the sphere at St 4.4 "
-          "hits at speed, lifts off at 0.64 e_dry v_in and hops 9 times (up to 0.04 d), and at St 145 e_eff is "
-          "0.95. Read a rebound outside the film (here 0.1 d up): the speed as the contact ends comes before the "
-          "departure's lubrication (St 27: 0.78 there, 0.38 at 0.1 d). Between St 10 and 500 the values are not "
+          "hits at speed, lifts off at 0.66 e_dry v_in and hops, and at St 145 e_eff is 0.95. Read a rebound outside the film (here 0.1 d up): the speed as the contact ends comes before the "
+          "departure's lubrication (St 27: 0.77 there, 0.35 at 0.1 d). Between St 10 and 500 the values are not "
           "compared with measurements (none read here); the minimum gap (0.001 a, standing for roughness) sets "
           "them: each pass through the film costs about (ln(h_n / h_min) - 1) / St of the speed (4.1 / St at "
           "d 8 with the defaults), integrating m dv = F_n dt = 6 pi mu a^2 (1/h - 1/h_n) dh.")
@@ -88,7 +87,7 @@ ST_C, ST_DRY = 10, 500  # Joseph et al. 2001: no rebound below ~10, dry values a
 OUT = 0.1  # gap (in d) at which the rebound speed is read
 # (St target, d, lubrication, mode) per run; the density ratio follows: St = ratio U d / (9 nu) at U = U_TARGET
 PLAN = {
-    "quick": [(5, 8, "yes", "two-way")],  # lubrication inert: it lifts off at 0.64 e_dry v_in (St5_d8_nolub)
+    "quick": [(5, 8, "yes", "two-way")],  # lubrication inert: it lifts off at 0.66 e_dry v_in (St5_d8_nolub)
     "medium": [(150, 8, "no", "none"),
                (5, 8, "yes", "two-way"), (30, 8, "yes", "two-way"), (150, 8, "yes", "two-way"),
                (600, 8, "yes", "two-way"), (5, 8, "no", "two-way"), (150, 8, "no", "two-way"),
@@ -206,7 +205,7 @@ def tolerance(run, mode, quantity):
         if s < ST_C:
             # no rebound (Joseph et al.): the sphere must not leave the wall at more than 5 % of e_dry v_in; the
             # 0.1 d criterion of e_eff misses a sphere hopping a fraction of a cell (St 4.4 without the
-            # correction: lift-off at 0.64 e_dry v_in, 9 hops up to 0.04 d)
+            # correction: lift-off at 0.66 e_dry v_in, hops up to 0.04 d)
             return (-0.05, 0.05), "no rebound below St ~ 10 (Joseph et al. 2001): lift-off <= 0.05 e_dry v_in"
         return None, "recorded: the largest upward speed, as the contact ends, before the departure's lubrication"
     if quantity == E_REL:

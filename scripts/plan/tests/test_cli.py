@@ -53,3 +53,15 @@ def test_bed_choice_of_tau_and_warning_with_a_given_tau():
     assert "method psm: covered cells" in plan(*bed, "--bed", "--method", "psm").stdout
     p = plan(*bed, "--bed", "--tau", "0.8")
     assert "fix lbm_couple refuses above 0.1" in p.stdout
+
+
+def test_float_precision_uses_the_float_sweep_and_halves_the_populations():
+    double, single = plan(*DEMO, "--cells", "8"), plan(*DEMO, "--cells", "8", "--precision", "float")
+    assert double.returncode == 0 and single.returncode == 0, single.stderr
+    assert "wall time: trt kernel" in double.stdout and "wall time: trt+float kernel" in single.stdout
+    memory = [re.search(r"(\d+\.\d) MiB", p.stdout) for p in (double, single)]
+    assert all(memory), (double.stdout, single.stdout)
+    # populations 152 -> 76 B of 157 per cell, the covered cells' entries unchanged: below 0.75 of double's
+    assert float(memory[1].group(1)) < 0.75 * float(memory[0].group(1))
+    p = plan(*DEMO, "--precision", "float", "--method", "mem")
+    assert p.returncode == 2 and "--precision float needs --method psm" in p.stderr

@@ -45,13 +45,16 @@ def test_model_reproduces_the_benchmarks_it_was_measured_on():
     for c in t["coupled"]:
         # the calibration uses the benchmark's own particle-free rate; the model's fluid rate is the pure sweep. The
         # split into covered cells and particles is a least-squares fit over the scenes, one rate per covered cell
-        # for all: the bed's spheres barely move and its mapping reuses the cell cache (41 against 94 ns per
-        # covered cell in the suspension, 2026-12-24), so the fit over-predicts the bed by up to 25 % and
-        # under-predicts the suspension by up to 15 %
+        # for all. A bed costs less per covered cell than the suspension: with psm its spheres barely move and its
+        # mapping reuses the cell cache (52-56 against 106 ns per covered cell, 2026-12-24 17:13 UTC); with mem
+        # its solid cells have fewer fluid links, the spheres nearly touching (links and mapping 246-262 against
+        # 390-431 ns). So the fit over-predicts the bed, by up to 27 % (mem, 2 ranks), and under-predicts the
+        # suspension by up to 16 %: over-predicting is the safe side of a plan, under-predicting is bounded tighter
         rf = c["mlups_without_particles"] * 1e6
         _, rc, rp, _ = cost.rates(t, c["ranks"], method=c.get("method", "psm"))
         seconds = cost.wall_seconds(c["cells"], c["covered_cells"], c.get("particles", 0), 100, rf, rc, rp)
-        assert seconds == pytest.approx(100 * c["cells"] / (c["mlups_with_particles"] * 1e6), rel=0.25)
+        measured = 100 * c["cells"] / (c["mlups_with_particles"] * 1e6)
+        assert -0.25 < seconds / measured - 1 < 0.35, (c["scene"], c["method"], c["ranks"], seconds / measured)
 
 
 def _scene(cells, covered, particles, per_cell, per_covered, per_particle, ranks=1, method="psm"):
@@ -91,3 +94,17 @@ def test_memory_counts_every_rank_block():
     assert one == 80 * 66 * 66 * cost.BYTES_PER_CELL
     assert two > one  # the extra ghost layers
     assert one > 64 ** 3 * 152
+
+
+def test_float_storage_memory_and_kernel_names():
+    shape = (64, 64, 64)
+    cells = cost.padded_cells(shape, (1, 1, 1))
+    assert cost.memory_bytes(shape, (1, 1, 1), 0, "float") == cells * (19 * 4 + 1 + 4)  # 4 B per population
+    assert cost.memory_bytes(shape, (1, 1, 1), 0) == cells * (19 * 8 + 1 + 4)
+    t = {"fluid": [{"kernel": "trt+float", "ranks": 1, "mlups": 90.0},
+                   {"kernel": "bgk+float-storage", "ranks": 1, "mlups": 40.0}], "coupled": []}
+    assert cost.kernel_name("trt", "float", t) == "trt+float"  # computes in float
+    assert cost.kernel_name("bgk", "float", t) == "bgk+float-storage"  # float storage, double arithmetic
+    assert cost.kernel_name("mrt", "double", t) == "mrt"
+    with pytest.raises(ValueError, match="no float figure for kernel mrt"):
+        cost.kernel_name("mrt", "float", t)
