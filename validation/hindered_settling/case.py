@@ -50,6 +50,7 @@ import statistics
 from validation.case_helpers import pseudo_run
 from validation.drag_references import schiller_naumann, sphere_drag
 from validation.liggghts_log import thermo_rows
+from validation.psm_radius import auto_radius_shift
 
 from validation.hindered_settling.hindrance import richardson_zaki, richardson_zaki_n, yin_koch, yin_koch_fit
 from validation.hindered_settling.withheld_volume import withheld_volume
@@ -108,14 +109,9 @@ PLAN = {
 
 
 def psm_radius_shift(tau):
-    """The radius shift (cells) that hydrodynamic_radius auto adds at tau (the d = 12 calibration of
-    lbm/include/lbm/coupling/psm/psm_radius.h, linear in tau between 0.6 and 1.0); evaluate() checks it against the
-    value the fix prints."""
-    taus, shifts = (0.6, 0.8, 1.0), (0.089, 0.116, 0.141)
-    t = min(max(tau, taus[0]), taus[-1])
-    k = 0 if t <= taus[1] else 1
-    s = (t - taus[k]) / (taus[k + 1] - taus[k])
-    return (1 - s) * shifts[k] + s * shifts[k + 1]
+    """The radius shift (cells) that hydrodynamic_radius auto adds at tau (validation/psm_radius.py); evaluate()
+    checks it against the value the fix prints."""
+    return auto_radius_shift(tau)
 
 
 @functools.lru_cache(maxsize=None)

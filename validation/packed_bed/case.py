@@ -45,6 +45,7 @@ import numpy as np
 from validation.case_helpers import parity_averaged_flow, parity_row_interval, pseudo_run, steady_mean
 from validation.couplings import couplings
 from validation.liggghts_log import thermo_rows
+from validation.psm_radius import lone_sphere_deficit
 
 TITLE = "packed bed of spheres, LIGGGHTS-poured, frozen; permeability vs Kozeny-Carman, eps ~ 0.36-0.64"
 DESCRIPTION = ("Spheres d = 8 mm poured under gravity into a 4 d x 4 d periodic box, settled, a 4 d slab cut out "
@@ -155,19 +156,6 @@ def _shrunk_bed(eps, d, shift):
     return kozeny_carman(1 - (1 - eps) * shrink ** 3, d * shrink) / kozeny_carman(eps, d)
 
 
-# The lone PSM sphere's leak (noble/B2): how far inside its geometric surface it acts [cells] at tau 0.6 / 0.8 / 1.0
-# and d = 8 / 12, calibrated against Hasimoto's array drag (lbm/include/lbm/coupling/psm/psm_radius.h).
-LONE_SPHERE_TAU = (0.6, 0.8, 1.0)
-LONE_SPHERE_LEAK = {8: (0.129, 0.167, 0.203), 12: (0.089, 0.116, 0.141)}
-
-
-def _lone_sphere_leak(tau, d):
-    """The lone sphere's leak [cells] at tau (linear between the calibrated taus, held outside) and d: d = 8's
-    below d = 12, d = 12's at and above it scaled by 12/d (leak times d is nearly constant over the calibration:
-    1.34 / 1.37 / 1.39 at d = 8 / 10 / 12, tau 0.8)."""
-    column = LONE_SPHERE_LEAK[8 if d < 12 else 12]
-    leak = float(np.interp(tau, LONE_SPHERE_TAU, column))
-    return leak if d < 12 else leak * 12.0 / d
 
 
 # Kozeny-Carman's own scatter for random dense beds (Kozeny's constant 4.5-5.5 in the literature, Carman's 180
@@ -216,7 +204,7 @@ def tolerance(run, mode, quantity):
         return None, "recorded: weighting %s (the lone-sphere leak below is B2's calibration)" % st["weighting"]
     # PSM (noble, B2) leaks. In a partly covered cell the fluid follows the solid only with the weight
     # B(eps_s, tau) < eps_s, so each sphere's effective no-slip surface lies inside its geometric one: a lone
-    # sphere's by _lone_sphere_leak(tau, d) cells (LONE_SPHERE_LEAK), none with hydrodynamic_radius auto (the fix
+    # sphere's by lone_sphere_deficit(tau, d) cells (validation/psm_radius.py), none with hydrodynamic_radius auto (the fix
     # grows the spheres by it). A bed adds to that leak (its fully covered cells pass on the momentum of the fluid
     # streaming into them, docs/validation_findings.md) and takes none of it away, so it is at least as permeable as Kozeny-Carman's bed of the same centres with the spheres shrunk by
     # that much, less KC's scatter; the lattice porosity is at most 0.06 above the nominal (the larger porosity,
@@ -225,7 +213,7 @@ def tolerance(run, mode, quantity):
     # No upper bound is derived: how much more than a lone sphere a bed leaks (~0.1 cell of radius more at d 8,
     # measured) has no model, and the only geometric limit, the spheres shrunk to their fully covered cells
     # (sqrt(3)/2 cells), lets k reach 12-19x KC at d 8. One-sided.
-    shift = 0.0 if st.get("hydrodynamic_radius") == "auto" else _lone_sphere_leak(st["tau"], d)
+    shift = 0.0 if st.get("hydrodynamic_radius") == "auto" else lone_sphere_deficit(st["tau"], d)
     lo = (1 - KC_SCATTER) * _shrunk_bed(eps + 0.06, d, shift) - 1
     return (round(lo, 4), None), "PSM leaks: at least KC's bed of spheres shrunk by the lone sphere's leak " \
         "(psm_radius.h), less KC's scatter; no upper bound derived (the bed's extra leak has no model)"

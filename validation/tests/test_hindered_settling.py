@@ -91,5 +91,6 @@ def test_body_force_balances_the_weight():
 
 def test_psm_radius_shift_as_the_calibration():
     # the d = 12 column of lbm/include/lbm/coupling/psm/psm_radius.h: 0.089 / 0.116 / 0.141 cells at tau 0.6 / 0.8 / 1
+    # (validation/psm_radius.py), linear between them, held outside
     assert [case.psm_radius_shift(t) for t in (0.5, 0.6, 0.7, 0.8, 1.0, 1.2)] == \
         pytest.approx([0.089, 0.089, 0.1025, 0.116, 0.141, 0.141])
