@@ -161,11 +161,11 @@ inline void guo_parts(int i, const Force& F, T ux, T uy, T uz, T& even, T& odd) 
   odd = T(w[i]) * T(3) * cf;
 }
 
-// ---- BGK: single relaxation time (in double; float storage is converted) ----
+// ---- BGK: single relaxation time (in double here; Bgk<..., float> below computes on the shifted g) ----
 template <class Force, class Les, class T = double>
 struct Bgk {
-  static_assert(std::is_same_v<T, double>, "BGK computes in double");
-  static constexpr bool computes_in_float = false;
+  static_assert(std::is_same_v<T, double>, "BGK computes in double or, specialised below, in float");
+  static constexpr bool computes_in_float = true;  // Bgk<..., float> exists (kernels/make_sweeps_impl.h)
   double tau;
   Force force;
   Les les;
@@ -193,11 +193,72 @@ struct Bgk {
   }
 };
 
+// ---- The shifted form in float, in pairs (i, inv i): the even parts relax at op, the odd ones at om (TRT; BGK is
+// om = op). The rest population's equilibrium and source are what the moving ones leave of drho and of 0: the
+// float weights do not sum exactly (sum w_i, sum w_i c_i c_i), which otherwise gains ~rho u^2 2^-24 of mass per
+// cell and step (2e-9 of a swirl's mass in 1000 steps; with it 1.9e-10, the round-off's random walk). ----
+template <class Force>
+inline void shifted_pair_collide(BlockOf<float>& f, int n, const Force& F, const float* rho, const float* ux,
+                                 const float* uy, const float* uz, const float* dr, const float* op,
+                                 const float* om) {
+  using T = float;
+  constexpr int kB = kBlockOf<T>;
+  T moving_eq[kB], moving_src[kB];  // sums over the moving populations
+  for (int j = 0; j < n; ++j) moving_eq[j] = moving_src[j] = 0;
+  LBM_UNROLL for (int i = 1; i < Q; i += 2) {
+    const int k = i + 1;  // inverse of i (pairs are adjacent, static_assert'ed in lbm/core/d3q19.h)
+    for (int j = 0; j < n; ++j) {
+      const T cu = c_dot(i, ux[j], uy[j], uz[j]);
+      const T usq = ux[j] * ux[j] + uy[j] * uy[j] + uz[j] * uz[j];
+      const T feq_even = T(w[i]) * (dr[j] + rho[j] * (T(4.5) * cu * cu - T(1.5) * usq));
+      moving_eq[j] += feq_even;
+      const T feq_odd = T(w[i]) * rho[j] * T(3) * cu;
+      const T f_even = T(0.5) * (f[i][j] + f[k][j]);
+      const T f_odd = T(0.5) * (f[i][j] - f[k][j]);
+      T d_even = op[j] * (feq_even - f_even);
+      T d_odd = om[j] * (feq_odd - f_odd);
+      if constexpr (Force::enabled) {
+        T even, odd;
+        guo_parts(i, F, ux[j], uy[j], uz[j], even, odd);
+        moving_src[j] += even;
+        d_even += (T(1) - T(0.5) * op[j]) * even;
+        d_odd += (T(1) - T(0.5) * om[j]) * odd;
+      }
+      f[i][j] += d_even + d_odd;
+      f[k][j] += d_even - d_odd;
+    }
+  }
+  for (int j = 0; j < n; ++j) {  // each pair holds its even part twice
+    const T feq0 = dr[j] - T(2) * moving_eq[j];
+    T post = f[0][j] + op[j] * (feq0 - f[0][j]);
+    if constexpr (Force::enabled) post -= (T(1) - T(0.5) * op[j]) * T(2) * moving_src[j];
+    f[0][j] = post;
+  }
+}
+
+// BGK in float: the pair form with one rate for both parts.
+template <class Force, class Les>
+struct Bgk<Force, Les, float> {
+  using value_type = float;
+  static constexpr bool computes_in_float = true;
+  double tau;
+  Force force;
+  Les les;
+
+  void operator()(BlockOf<float>& f, int n, std::size_t /*k0*/) const {
+    const Force F = force;  // a local copy, as in Bgk
+    constexpr int kB = kBlockOf<float>;
+    float rho[kB], ux[kB], uy[kB], uz[kB], t[kB], op[kB], dr[kB];
+    block_moments(f, n, F, rho, ux, uy, uz, dr);
+    block_tau(f, n, tau, les, rho, ux, uy, uz, t, dr);
+    for (int j = 0; j < n; ++j) op[j] = 1.0f / t[j];
+    shifted_pair_collide(f, n, F, rho, ux, uy, uz, dr, op, op);
+  }
+};
+
 // ---- TRT: even and odd parts relax separately (Ginzburg 2005). omega- follows from the magic parameter
 // Lambda = (tau+ - 1/2)(tau- - 1/2); with LES the even rate follows the eddy viscosity, Lambda is kept.
-// In float (shifted g) the rest population's equilibrium and source are what the moving ones leave of drho and
-// of 0: the float weights do not sum exactly (sum w_i, sum w_i c_i c_i), which otherwise gains ~rho u^2 2^-24
-// of mass per cell and step (2e-9 of a swirl's mass in 1000 steps; with it 1.9e-10, the round-off's random walk). ----
+// In float (shifted g): shifted_pair_collide. ----
 template <class Force, class Les, class T = double>
 struct Trt {
   using value_type = T;
@@ -211,14 +272,15 @@ struct Trt {
     const Force F = force;  // a local copy, as in Bgk
     constexpr int kB = kBlockOf<T>;
     T rho[kB], ux[kB], uy[kB], uz[kB], t[kB], op[kB], om[kB], dr[kB];
-    [[maybe_unused]] T moving_eq[kB], moving_src[kB];  // float: sums over the moving populations
     block_moments(f, n, F, rho, ux, uy, uz, dr);
     block_tau(f, n, tau, les, rho, ux, uy, uz, t, dr);
     for (int j = 0; j < n; ++j) {
       op[j] = T(1) / t[j];
       om[j] = T(1) / (T(0.5) + T(magic) / (t[j] - T(0.5)));
     }
-    if constexpr (!kShifted<T>) {
+    if constexpr (kShifted<T>) {
+      shifted_pair_collide(f, n, F, rho, ux, uy, uz, dr, op, om);
+    } else {
       for (int j = 0; j < n; ++j) {
         const double usq = ux[j] * ux[j] + uy[j] * uy[j] + uz[j] * uz[j];
         const double feq0 = w[0] * rho[j] * (1.0 - 1.5 * usq);
@@ -230,43 +292,26 @@ struct Trt {
         }
         f[0][j] = post;
       }
-    } else {
-      for (int j = 0; j < n; ++j) moving_eq[j] = moving_src[j] = 0;
-    }
-    LBM_UNROLL for (int i = 1; i < Q; i += 2) {
-      const int k = i + 1;  // inverse of i (pairs are adjacent, static_assert'ed in lbm/core/d3q19.h)
-      for (int j = 0; j < n; ++j) {
-        const T cu = c_dot(i, ux[j], uy[j], uz[j]);
-        const T usq = ux[j] * ux[j] + uy[j] * uy[j] + uz[j] * uz[j];
-        T feq_even;
-        if constexpr (kShifted<T>) {
-          feq_even = T(w[i]) * (dr[j] + rho[j] * (T(4.5) * cu * cu - T(1.5) * usq));
-          moving_eq[j] += feq_even;
-        } else {
-          feq_even = w[i] * rho[j] * (1.0 + 4.5 * cu * cu - 1.5 * usq);
+      LBM_UNROLL for (int i = 1; i < Q; i += 2) {
+        const int k = i + 1;  // inverse of i (pairs are adjacent, static_assert'ed in lbm/core/d3q19.h)
+        for (int j = 0; j < n; ++j) {
+          const double cu = c_dot(i, ux[j], uy[j], uz[j]);
+          const double usq = ux[j] * ux[j] + uy[j] * uy[j] + uz[j] * uz[j];
+          const double feq_even = w[i] * rho[j] * (1.0 + 4.5 * cu * cu - 1.5 * usq);
+          const double feq_odd = w[i] * rho[j] * 3.0 * cu;
+          const double f_even = 0.5 * (f[i][j] + f[k][j]);
+          const double f_odd = 0.5 * (f[i][j] - f[k][j]);
+          double d_even = op[j] * (feq_even - f_even);
+          double d_odd = om[j] * (feq_odd - f_odd);
+          if constexpr (Force::enabled) {
+            double even, odd;
+            guo_parts(i, F, ux[j], uy[j], uz[j], even, odd);
+            d_even += (1.0 - 0.5 * op[j]) * even;
+            d_odd += (1.0 - 0.5 * om[j]) * odd;
+          }
+          f[i][j] += d_even + d_odd;
+          f[k][j] += d_even - d_odd;
         }
-        const T feq_odd = T(w[i]) * rho[j] * T(3) * cu;
-        const T f_even = T(0.5) * (f[i][j] + f[k][j]);
-        const T f_odd = T(0.5) * (f[i][j] - f[k][j]);
-        T d_even = op[j] * (feq_even - f_even);
-        T d_odd = om[j] * (feq_odd - f_odd);
-        if constexpr (Force::enabled) {
-          T even, odd;
-          guo_parts(i, F, ux[j], uy[j], uz[j], even, odd);
-          if constexpr (kShifted<T>) moving_src[j] += even;
-          d_even += (T(1) - T(0.5) * op[j]) * even;
-          d_odd += (T(1) - T(0.5) * om[j]) * odd;
-        }
-        f[i][j] += d_even + d_odd;
-        f[k][j] += d_even - d_odd;
-      }
-    }
-    if constexpr (kShifted<T>) {
-      for (int j = 0; j < n; ++j) {  // each pair holds its even part twice
-        const T feq0 = dr[j] - T(2) * moving_eq[j];
-        T post = f[0][j] + op[j] * (feq0 - f[0][j]);
-        if constexpr (Force::enabled) post -= (T(1) - T(0.5) * op[j]) * T(2) * moving_src[j];
-        f[0][j] = post;
       }
     }
   }

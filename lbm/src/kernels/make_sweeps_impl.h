@@ -21,7 +21,7 @@ Sweeps option_sweeps(const FluidConfig& cfg, const std::string& name, Params... 
 }
 
 // With the populations stored in float, an operator that can compute in float does (twice the cells per vector,
-// no conversions: README, Performance); the others compute in double on the converted values.
+// no conversions: README, Performance: BGK, TRT); the others compute in double on the converted values (MRT).
 template <template <class, class, class> class Op, class... Params>
 Sweeps sweeps_with_options(const FluidConfig& cfg, const std::string& name, Params... params) {
   if constexpr (Op<NoForce, NoLes, double>::computes_in_float)

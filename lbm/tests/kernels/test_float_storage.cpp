@@ -10,15 +10,16 @@
 //   mass: every stored value is rounded once per step, by at most 2^-24 |g|, uniformly distributed and unbiased
 //     (round to nearest). The swirl has |g| ~ 1e-3 (u <= 0.02, |rho - 1| <= 1e-3): the 3.3e7 roundings of 1728
 //     cells x 19 x 1000 steps add up like a random walk, sqrt(3.3e7) x 2^-24 x 1e-3 / sqrt(3) = 2e-7 absolute,
-//     1.2e-10 of the mass (bgk and mrt, which compute in double: measured 0.3-2e-11). TRT computes in float
-//     (kernels/collision.h): ~5 more roundings per value, sqrt(5) x that, 3e-10 (measured 1.9e-10). Bound 1e-9;
+//     1.2e-10 of the mass (mrt, which computes in double: measured 0.3-2e-11). BGK and TRT compute in float
+//     (kernels/collision.h): ~5 more roundings per value, sqrt(5) x that, 3e-10 (measured 1.8e-10 / 1.9e-10).
+//     Bound 1e-9;
 //     the worst case, all roundings of one sign, would be 1e-6, and a missing shift anywhere loses O(w_i) = 1e-2
 //     per cell. Unshifted float (f ~ w_i stored) would round ~1e-8 absolute per value instead of ~6e-11, a hundred
 //     times more; so would the float TRT with drho rounded as (1 + drho) - 1 (measured 6e-8), and without its rest
 //     population taking what the moving ones leave, the float weights' sums gain rho u^2 2^-24 per cell and step
 //     (measured 2e-9).
 //   rest: g = 0 is stored exactly; what the collision returns differs from 0 only by the round-off of sum_i w_i
-//     in double, and not at all in TRT's float (g_eq = 0 at rest): 1e-13 (measured 2e-16 / 0).
+//     in double, and not at all in BGK's and TRT's float (g_eq = 0 at rest): 1e-13 (measured 2e-16 / 0).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,16 +57,19 @@ TEST(FloatStorage, MassConservedToFloatRoundOff) {
 }
 
 TEST(FloatStorage, FluidAtRestStaysAtRest) {
-  // g = 0 at rest is stored exactly, and TRT's float collision of a resting cell returns g_eq = 0: the fluid stays
-  // at rest exactly (in double arithmetic it would be to the round-off of sum_i w_i).
-  FluidConfig cfg = with_precision(test::periodic_config(CollisionModel::TRT, 0.7), Precision::Float);
-  for (auto& f : cfg.faces) f.type = FaceType::Wall;
-  auto s = test::make_solver(cfg, {8, 8, 8});
-  const double m0 = s->diagnostics().mass;
-  s->run(1000);
-  const Diagnostics d = s->diagnostics();
-  EXPECT_LT(std::abs(d.mass - m0) / m0, 1e-13) << "mass " << m0 << " -> " << d.mass;
-  EXPECT_LT(d.max_speed, 1e-15);
+  // g = 0 at rest is stored exactly, and the float collisions (BGK, TRT) of a resting cell return g_eq = 0: the
+  // fluid stays at rest exactly (in double arithmetic it would be to the round-off of sum_i w_i).
+  for (auto model : {CollisionModel::BGK, CollisionModel::TRT}) {
+    FluidConfig cfg = with_precision(test::periodic_config(model, 0.7), Precision::Float);
+    for (auto& f : cfg.faces) f.type = FaceType::Wall;
+    auto s = test::make_solver(cfg, {8, 8, 8});
+    const double m0 = s->diagnostics().mass;
+    s->run(1000);
+    const Diagnostics d = s->diagnostics();
+    EXPECT_LT(std::abs(d.mass - m0) / m0, 1e-13) << to_string(model) << ": mass " << m0 << " -> " << d.mass;
+    EXPECT_LT(d.max_speed, 1e-15) << to_string(model);
+    EXPECT_NE(s->sweep_name().find("+float"), std::string::npos) << s->sweep_name();
+  }
 }
 
 }  // namespace

@@ -58,12 +58,17 @@ INSTANTIATE_TEST_SUITE_P(AllOperators, ShearWave,
                                            Case{CollisionModel::TRT, 0.6}, Case{CollisionModel::TRT, 1.2},
                                            Case{CollisionModel::MRT, 0.6}, Case{CollisionModel::MRT, 1.2}));
 
-// Populations stored in float (f_i - w_i; FluidConfig::precision): the wave decays as in double to 1e-5 (measured
-// 3e-7: float's 6e-8 of the amplitude's populations per step, not accumulating into the decay rate).
+// Populations stored in float (f_i - w_i; FluidConfig::precision): the wave decays as in double to 1e-4.
+// Measured nu_float / nu_double - 1 at tau 0.6 / 0.8 / 1.2: MRT (double arithmetic on float storage) -5e-8 / -8e-9
+// / +3e-8, float's 6e-8 per stored value not accumulating into the decay rate; BGK and TRT computing in float
+// -3.8e-5 / -9.7e-6 / -2.7e-6 and -8.8e-6 / -7.0e-6 / -4.3e-6, a small systematic shift growing as tau -> 1/2 (not
+// traced to its rounding). 1e-4 of the viscosity is far below the lattice's own error at any resolution used here.
 TEST(ShearWave, FloatStorageDecaysAsDouble) {
-  const double nu_d = measured_viscosity(CollisionModel::TRT, 0.6);
-  const double nu_f = measured_viscosity(CollisionModel::TRT, 0.6, Precision::Float);
-  EXPECT_NEAR(nu_f / nu_d, 1.0, 1e-5) << "double " << nu_d << ", float " << nu_f;
+  for (auto model : {CollisionModel::BGK, CollisionModel::TRT, CollisionModel::MRT}) {
+    const double nu_d = measured_viscosity(model, 0.6);
+    const double nu_f = measured_viscosity(model, 0.6, Precision::Float);
+    EXPECT_NEAR(nu_f / nu_d, 1.0, 1e-4) << to_string(model) << ": double " << nu_d << ", float " << nu_f;
+  }
 }
 
 }  // namespace

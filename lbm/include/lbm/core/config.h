@@ -9,8 +9,8 @@ namespace lbm {
 enum class CollisionModel { BGK, TRT, MRT };
 
 // How the populations are stored. Float stores f_i - w_i, the deviation from the fluid at rest
-// (src/core/population_storage.h): half the memory and traffic of double; TRT then computes in float, the other
-// operators in double (src/kernels/collision.h).
+// (src/core/population_storage.h): half the memory and traffic of double; TRT and BGK then compute in float, MRT
+// in double (src/kernels/collision.h).
 enum class Precision { Double, Float };
 
 enum class FaceType {
