@@ -2,6 +2,7 @@
 #include "lbm/coupling/mem/mem_coupling.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -254,9 +255,14 @@ void MemCoupling::exchange_cells(const LocalGrid& grid, const double* f, bool sw
   if (was_solid_.size() != owner_.size()) was_solid_.assign(owner_.size(), 0);
   for (const SolidCell& c : previous_) was_solid_[c.k] = 1;
   const Int3 lo = grid.offset;
-  auto add = [&](std::size_t n, const Int3& l, const double j[3]) {
+  // from particle n's centre to the centre of the cell at local index l
+  auto arm = [&](std::size_t n, const Int3& l) {
     const Particle& p = particles_[n];
-    const double r[3] = {lo[0] + l[0] + 0.5 - p.x[0], lo[1] + l[1] + 0.5 - p.x[1], lo[2] + l[2] + 0.5 - p.x[2]};
+    return std::array<double, 3>{lo[0] + l[0] + 0.5 - p.x[0], lo[1] + l[1] + 0.5 - p.x[1],
+                                 lo[2] + l[2] + 0.5 - p.x[2]};
+  };
+  auto add = [&](std::size_t n, const Int3& l, const double j[3]) {
+    const std::array<double, 3> r = arm(n, l);
     double* fp = ft_.data() + 6 * n;
     for (int d = 0; d < 3; ++d) fp[d] += j[d];
     fp[3] += r[1] * j[2] - r[2] * j[1];
@@ -287,12 +293,8 @@ void MemCoupling::exchange_cells(const LocalGrid& grid, const double* f, bool sw
     std::size_t nearest = first->second;
     double best = -1;
     for (auto it = first; it != last; ++it) {
-      const Particle& p = particles_[it->second];
-      double d2 = 0;
-      for (int d = 0; d < 3; ++d) {
-        const double r = lo[d] + c->local[d] + 0.5 - p.x[d];
-        d2 += r * r;
-      }
+      const std::array<double, 3> r = arm(it->second, c->local);
+      const double d2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
       if (best < 0 || d2 < best) best = d2, nearest = it->second;
     }
     const double rho = density(f, s, c->k);

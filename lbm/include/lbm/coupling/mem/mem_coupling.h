@@ -71,7 +71,8 @@ class MemCoupling : public ParticleCoupling {
   std::size_t links() const { return links_.size(); }
   // The momentum of the cells that change sides, exchanged with their particle (Aidun, Lu & Ding 1998, J. Fluid
   // Mech. 373, 287; Wen et al. 2014, J. Comput. Phys. 266, 161): a cell the particle covers gives it the momentum of
-  // its fluid, a cell it uncovers (refilled at rho u_s) takes rho u_s from it. Off by default.
+  // its fluid, a cell it uncovers (refilled at rho u_s) takes rho u_s from it. Off unless set (fix lbm_couple sets it
+  // unless given mem_cells no).
   void set_cell_exchange(bool on) { exchange_cells_ = on; }
 
   // The solver's hooks: the plain fluid sweeps; before each sweep the mapping (map, then before an odd sweep the
