@@ -38,6 +38,7 @@ def figure(records, out_dir):
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(12, 5))
     # one colour pair (up, down) and one line style of the references per run (column width)
     styles = [("C0", "C3", "-"), ("C2", "C1", "-."), ("C4", "C5", "--")]
+    u_mfs, u_tops = [], []  # per run: Ergun's u_mf and the top velocity, for the one Richardson-Zaki curve
     for i, r in enumerate(runs):
         c_up, c_down, ls = styles[i % len(styles)]
         lv = r["extra"]["_levels"]
@@ -64,7 +65,10 @@ def figure(records, out_dir):
         u_mf = ergun_u_mf(eps, C.D, C.NU, C.RHO_F, C.RHO_P, C.G)
         ax.axvline(u_mf * 1e3, color="0.4", ls=ls, lw=0.8, label=f"{label}: Ergun u_mf {u_mf * 1e3:.3f} mm/s")
         ax.set_ylim(0, 1.3 * w_a)
-    ue = [0.8e-3 + (umax - 0.8e-3) * i / 100 for i in range(101)]
+        u_mfs.append(u_mf)
+        u_tops.append(umax)
+    u_lo, u_hi = 0.8 * min(u_mfs), max(u_tops)
+    ue = [u_lo + (u_hi - u_lo) * i / 100 for i in range(101)]
     bx.plot([u * 1e3 for u in ue], [(u / u_t) ** (1 / n) for u in ue], "k-", lw=1,
             label=f"Richardson-Zaki U = u_t eps^n (n {n:.2f}, u_t {u_t * 1e3:.1f} mm/s)")
     ax.set_xlabel("inlet (superficial) velocity U [mm/s]")

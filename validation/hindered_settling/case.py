@@ -108,12 +108,6 @@ PLAN = {
 }
 
 
-def psm_radius_shift(tau):
-    """The radius shift (cells) that hydrodynamic_radius auto adds at tau (validation/psm_radius.py); evaluate()
-    checks it against the value the fix prints."""
-    return auto_radius_shift(tau)
-
-
 @functools.lru_cache(maxsize=None)
 def _placement(count, d, box, seed):
     return random_sequential_addition(count, d, box, seed, gap=GAP)
@@ -136,7 +130,7 @@ def _run(phi_target, d, width, seed, method="psm"):
     g = weight / ((RHO_P - RHO_F) * vol)
     steps = int((TRANSIENT + AVERAGE) * d / U_T) // SAMPLE * SAMPLE
     tau = 0.5 + 3 * nu
-    shift = psm_radius_shift(tau) if method == "psm" else 0.0
+    shift = auto_radius_shift(tau) if method == "psm" else 0.0  # what hydrodynamic_radius auto adds
     coupling = "hydrodynamic_radius auto lubrication yes" if method == "psm" else "lubrication yes"
     # the body force that balances the spheres' net weight on the fluid the lattice forces (withheld_volume.py)
     fluid = box ** 3 - count * withheld_volume(d / 2, tau, method, shift)
@@ -203,7 +197,7 @@ def evaluate(run, work):
     with open(os.path.join(work, "liggghts-lbm.log")) as f:
         seen = re.search(r"fluid sees geometric ([-+0-9.e]+) cells", f.read())
     if st["method"] == "psm" and (seen is None or abs(float(seen.group(1)) - p["shift"]) > 1e-4):
-        raise ValueError(f"the fix's hydrodynamic radius shift ({seen and seen.group(1)}) is not psm_radius_shift "
+        raise ValueError(f"the fix's hydrodynamic radius shift ({seen and seen.group(1)}) is not auto_radius_shift "
                          f"{p['shift']:.5f}: the body force no longer balances the weight")
     d = st["d"]
     vbox = (p["box"] * DX) ** 3

@@ -13,6 +13,7 @@ from validation.hindered_settling.hindrance import (YIN_KOCH, richardson_zaki, r
 from validation.hindered_settling.placement import (periodic_distance, random_sequential_addition, solid_fraction,
                                                     sphere_count)
 from validation.hindered_settling.withheld_volume import withheld_volume
+from validation.psm_radius import auto_radius_shift
 
 
 @pytest.mark.parametrize("phi, d, box", [(0.1, 8, 48), (0.2, 8, 32), (0.3, 8, 48)])
@@ -89,8 +90,8 @@ def test_body_force_balances_the_weight():
         assert float(p["push"]) == pytest.approx(p["phi_exact"] * p["weight_exact"], rel=1e-9)
 
 
-def test_psm_radius_shift_as_the_calibration():
+def test_auto_radius_shift_as_the_calibration():
     # the d = 12 column of lbm/include/lbm/coupling/psm/psm_radius.h: 0.089 / 0.116 / 0.141 cells at tau 0.6 / 0.8 / 1
     # (validation/psm_radius.py), linear between them, held outside
-    assert [case.psm_radius_shift(t) for t in (0.5, 0.6, 0.7, 0.8, 1.0, 1.2)] == \
+    assert [auto_radius_shift(t) for t in (0.5, 0.6, 0.7, 0.8, 1.0, 1.2)] == \
         pytest.approx([0.089, 0.089, 0.1025, 0.116, 0.141, 0.141])
