@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "scene.h"
 
@@ -62,12 +63,14 @@ INSTANTIATE_TEST_SUITE_P(AllOperators, ShearWave,
 // Measured nu_float / nu_double - 1 at tau 0.6 / 0.8 / 1.2: MRT (double arithmetic on float storage) -5e-8 / -8e-9
 // / +3e-8, float's 6e-8 per stored value not accumulating into the decay rate; BGK and TRT computing in float
 // -3.8e-5 / -9.7e-6 / -2.7e-6 and -8.8e-6 / -7.0e-6 / -4.3e-6, a small systematic shift growing as tau -> 1/2 (not
-// traced to its rounding). 1e-4 of the viscosity is far below the lattice's own error at any resolution used here.
+// traced to its rounding). Bounds: 1e-4 for float arithmetic, far below the lattice's own error at any resolution
+// used here; 1e-6 for double arithmetic on float storage, whose rounding does not accumulate into the decay rate.
 TEST(ShearWave, FloatStorageDecaysAsDouble) {
-  for (auto model : {CollisionModel::BGK, CollisionModel::TRT, CollisionModel::MRT}) {
+  for (auto [model, bound] : {std::pair{CollisionModel::BGK, 1e-4}, std::pair{CollisionModel::TRT, 1e-4},
+                              std::pair{CollisionModel::MRT, 1e-6}}) {
     const double nu_d = measured_viscosity(model, 0.6);
     const double nu_f = measured_viscosity(model, 0.6, Precision::Float);
-    EXPECT_NEAR(nu_f / nu_d, 1.0, 1e-4) << to_string(model) << ": double " << nu_d << ", float " << nu_f;
+    EXPECT_NEAR(nu_f / nu_d, 1.0, bound) << to_string(model) << ": double " << nu_d << ", float " << nu_f;
   }
 }
 
