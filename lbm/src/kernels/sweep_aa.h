@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <type_traits>
@@ -50,6 +51,16 @@ inline Real scatter(T v, int i) {
   else return v;
 }
 
+// How far ahead of a full block each of its 19 streams is prefetched: two cache lines. While the core collides a
+// block, no load of the sweep is in flight (a block is ~800 instructions, more than the core looks ahead), so the
+// streams' next lines are requested by hand, for writing, since the sweep stores into every line it reads (the
+// even step into the cell's own slots, the odd step into the slots it read from x + c_i). Measured on one core of
+// an AMD EPYC (Zen 3) at 192^3, CPU time: BGK 14.7-15.5 -> 13.2-14.2, TRT 15.1-15.9 -> 13.9-15.1 ns per cell
+// (README, Performance). Float storage moves half the bytes and is not prefetched: there it was 3 % slower.
+inline constexpr std::size_t kPrefetchBytes = 128;
+template <class Real>
+inline constexpr bool kPrefetched = std::is_same_v<Real, double>;
+
 // One block of cells starting at padded index k0: gather, collide, scatter. Full blocks (Full = true) have a
 // compile-time length kBlockOf<T>, so copies become vector moves and the operator's loops have constant trip
 // counts; the remainder of an interval (n < kBlockOf<T> cells) copies element-wise under a mask, never past the
@@ -62,6 +73,10 @@ inline void sweep_block(Real* f, std::size_t s, const std::array<std::ptrdiff_t,
   alignas(64) BlockOf<T> b;
   LBM_UNROLL for (int i = 0; i < Q; ++i) {
     const Real* src = Odd ? f + inv[i] * s + k0 - offset[i] : f + i * s + k0;
+    if constexpr (Full && kPrefetched<Real>) {
+      // An address, not a pointer into f: past the array's end the hint is simply ignored.
+      __builtin_prefetch(reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(src) + kPrefetchBytes), 1, 3);
+    }
     if constexpr (Full) {
       for (int j = 0; j < kB; ++j) b[i][j] = gather<T>(src[j], i);
     } else {
