@@ -13,6 +13,7 @@
 #include "kernels/make_sweeps.h"
 #include "lbm/core/d3q19.h"
 #include "lbm/core/error.h"
+#include "lbm/parallel/neighbour_exchange.h"
 
 namespace lbm {
 
@@ -211,13 +212,17 @@ double density(const double* f, std::size_t s, std::size_t k) {
 }
 }  // namespace
 
+MemCoupling::MemCoupling(MemWalls walls) : walls_(walls) {}
+MemCoupling::~MemCoupling() = default;
+
 // The refill of a fresh cell next to a rank boundary needs the densities of its neighbours in the ghost layer,
 // which the AA state does not hold there. Every rank that has a fresh cell in its ghost layer knows its
-// neighbours in its own interior: it shares their densities (global index, density) with all ranks, so that the
-// owning rank averages over the same cells, with the same values, as one rank would.
+// neighbours in its own interior: it shares their densities (global index, density) with the ranks next to it
+// (one of which owns the fresh cell), so that the owning rank averages over the same cells, with the same values,
+// as one rank would.
 std::unordered_map<long long, double> MemCoupling::share_densities(
     const LocalGrid& grid, const std::uint8_t* wall, const double* f,
-    const std::vector<const SolidCell*>& fresh_ghosts) const {
+    const std::vector<const SolidCell*>& fresh_ghosts) {
   std::vector<double> mine;  // pairs (global index, density)
   for (const SolidCell* c : fresh_ghosts)
     for (int i = 1; i < Q; ++i) {
@@ -228,14 +233,9 @@ std::unordered_map<long long, double> MemCoupling::share_densities(
       mine.push_back(static_cast<double>(global_index(grid, nl)));  // exact below 2^53 cells
       mine.push_back(density(f, stride_, kn));
     }
-  int ranks = 1;
-  MPI_Comm_size(grid.comm, &ranks);
-  std::vector<int> counts(ranks), starts(ranks, 0);
-  const int n = static_cast<int>(mine.size());
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, grid.comm);
-  for (int r = 1; r < ranks; ++r) starts[r] = starts[r - 1] + counts[r - 1];
-  std::vector<double> all(static_cast<std::size_t>(starts[ranks - 1] + counts[ranks - 1]));
-  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), starts.data(), MPI_DOUBLE, grid.comm);
+  if (!neighbours_) neighbours_ = std::make_unique<NeighbourExchange>(grid);  // a coupling serves one lattice
+  if (!neighbours_->built_for(grid)) throw Error("mem coupling: mapped on a lattice other than its first one");
+  const std::vector<double> all = neighbours_->exchange(mine);
   std::unordered_map<long long, double> shared;
   for (std::size_t k = 0; k + 1 < all.size(); k += 2) shared[static_cast<long long>(all[k])] = all[k + 1];
   return shared;

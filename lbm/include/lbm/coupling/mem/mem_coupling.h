@@ -50,6 +50,7 @@
 // Use: MemCoupling mc; solver.set_coupling(&mc); update mc.particles() before each solver.step(), read mc.force(n),
 // mc.torque(n) after it. Cells inside a particle count as solid for the solver's diagnostics() and macroscopic().
 #include <cstdint>
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -60,9 +61,12 @@ namespace lbm {
 
 enum class MemWalls { Halfway, Interpolated, Central };
 
+class NeighbourExchange;  // lbm/parallel/neighbour_exchange.h
+
 class MemCoupling : public ParticleCoupling {
  public:
-  explicit MemCoupling(MemWalls walls = MemWalls::Halfway) : walls_(walls) {}
+  explicit MemCoupling(MemWalls walls = MemWalls::Halfway);
+  ~MemCoupling() override;
   std::vector<double> solid_fraction(const LocalGrid& grid) const override;  // 1 in solid cells, else 0
   std::vector<double> solid_moments(const LocalGrid& grid) const override;   // eps = 1 in a particle's cells
   std::size_t covered_cells() const override { return covered_interior_; }
@@ -124,7 +128,7 @@ class MemCoupling : public ParticleCoupling {
   };
   std::unordered_map<long long, double> share_densities(const LocalGrid& grid, const std::uint8_t* wall,
                                                         const double* f,
-                                                        const std::vector<const SolidCell*>& fresh_ghosts) const;
+                                                        const std::vector<const SolidCell*>& fresh_ghosts);
   void refill(const LocalGrid& grid, const SolidCell& c, const std::uint8_t* wall, double* f, bool swapped,
               const std::unordered_map<long long, double>& ghost_density) const;
   void accumulate(const double* f, double sign, std::size_t begin, std::size_t end);
@@ -146,6 +150,7 @@ class MemCoupling : public ParticleCoupling {
   bool exchange_cells_ = false;      // set_cell_exchange
   bool mapped_ = false;              // map() ran before (in this process)
   std::vector<std::uint8_t> was_solid_;  // per padded cell, during exchange_cells: solid at the last mapping
+  std::unique_ptr<NeighbourExchange> neighbours_;  // share_densities' ranks, built at its first call
 };
 
 }  // namespace lbm
