@@ -102,7 +102,8 @@ def plan_row(a, d_cells, u, model, rates):
     cells = math.prod(lat.shape)
     covered = a.particles * cost.covered_cells_per_sphere(d_cells, method=a.method)
     procs = cost.best_procs(lat.shape, a.ranks)
-    row = dict(d=d_cells, lat=lat, cells=cells, procs=procs, memory=cost.memory_bytes(lat.shape, procs, covered, a.precision))
+    row = dict(d=d_cells, lat=lat, cells=cells, procs=procs,
+               memory=cost.memory_bytes(lat.shape, procs, covered, a.precision))
     row["cell_re"] = u * lat.dx / a.nu
     row["coupling"] = lattice.dem_ratio(lat.dt, a.dem_dt) if a.dem_dt else None
     row["steps"] = math.ceil(a.time / lat.dt) if a.time else None

@@ -156,8 +156,6 @@ def _shrunk_bed(eps, d, shift):
     return kozeny_carman(1 - (1 - eps) * shrink ** 3, d * shrink) / kozeny_carman(eps, d)
 
 
-
-
 # Kozeny-Carman's own scatter for random dense beds (Kozeny's constant 4.5-5.5 in the literature, Carman's 180
 # against Ergun's 150): 15 % in k either way.
 # MEM's staircase (cell-centre test, halfway bounce-back): to first order it is the smooth bed. The cells whose
@@ -204,8 +202,8 @@ def tolerance(run, mode, quantity):
         return None, "recorded: weighting %s (the lone-sphere leak below is B2's calibration)" % st["weighting"]
     # PSM (noble, B2) leaks. In a partly covered cell the fluid follows the solid only with the weight
     # B(eps_s, tau) < eps_s, so each sphere's effective no-slip surface lies inside its geometric one: a lone
-    # sphere's by lone_sphere_deficit(tau, d) cells (validation/psm_radius.py), none with hydrodynamic_radius auto (the fix
-    # grows the spheres by it). A bed adds to that leak (its fully covered cells pass on the momentum of the fluid
+    # sphere's by lone_sphere_deficit(tau, d) cells (validation/psm_radius.py), none with hydrodynamic_radius auto
+    # (the fix grows the spheres by it). A bed adds to that leak (its fully covered cells pass on the momentum of the fluid
     # streaming into them, docs/validation_findings.md) and takes none of it away, so it is at least as permeable as Kozeny-Carman's bed of the same centres with the spheres shrunk by
     # that much, less KC's scatter; the lattice porosity is at most 0.06 above the nominal (the larger porosity,
     # the smaller factor). eps0.40: +33 / +50 / +68 % at tau 0.6 / 0.8 / 1.0 and d 8, +12 % at d 12 (the measured

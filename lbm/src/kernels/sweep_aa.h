@@ -73,11 +73,10 @@ inline void sweep_block(Real* f, std::size_t s, const std::array<std::ptrdiff_t,
   alignas(64) BlockOf<T> b;
   LBM_UNROLL for (int i = 0; i < Q; ++i) {
     const Real* src = Odd ? f + inv[i] * s + k0 - offset[i] : f + i * s + k0;
-    if constexpr (Full && kPrefetched<Real>) {
-      // An address, not a pointer into f: past the array's end the hint is simply ignored.
-      __builtin_prefetch(reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(src) + kPrefetchBytes), 1, 3);
-    }
     if constexpr (Full) {
+      // An address, not a pointer into f: past the array's end the hint is simply ignored.
+      if constexpr (kPrefetched<Real>)
+        __builtin_prefetch(reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(src) + kPrefetchBytes), 1, 3);
       for (int j = 0; j < kB; ++j) b[i][j] = gather<T>(src[j], i);
     } else {
       for (int j = 0; j < kB; ++j)

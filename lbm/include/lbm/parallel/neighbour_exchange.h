@@ -1,8 +1,8 @@
 #pragma once
 // Small exchanges between the ranks whose blocks touch: each rank sends one buffer to every rank whose block lies
 // within one cell of its own (across periodic faces too) and receives one from each; its own buffer counts as one
-// of them. The cost per call is that of the (at most 26) neighbours, not of the number
-// of ranks, as an allgather's would be.
+// of them. The cost per call is that of the (at most 26) neighbours, not of the number of ranks, as an
+// allgather's would be.
 #include <vector>
 
 #include "lbm/core/grid.h"
