@@ -69,7 +69,7 @@ def memory_bytes(shape, procs, covered, precision="double"):
 
 def kernel_name(kernel, precision, throughput):
     """The throughput file's name of `kernel` in `precision`: float storage is measured as "trt+float" where the
-    collision computes in float and as "bgk+float-storage" where it computes in double (lbm-bench's names)."""
+    collision computes in float and as "mrt+float-storage" where it computes in double (lbm-bench's names)."""
     if precision == "double":
         return kernel
     names = {r["kernel"] for r in throughput["fluid"]}
