@@ -46,10 +46,10 @@ def test_model_reproduces_the_benchmarks_it_was_measured_on():
         # the calibration uses the benchmark's own particle-free rate; the model's fluid rate is the pure sweep. The
         # split into covered cells and particles is a least-squares fit over the scenes, one rate per covered cell
         # for all. A bed costs less per covered cell than the suspension: with psm its spheres barely move and its
-        # mapping reuses the cell cache (52-56 against 106 ns per covered cell, 2026-12-24 17:13 UTC); with mem
-        # its solid cells have fewer fluid links, the spheres nearly touching (links and mapping 246-262 against
-        # 390-431 ns). So the fit over-predicts the bed, by up to 27 % (mem, 2 ranks), and under-predicts the
-        # suspension by up to 16 %: over-predicting is the safe side of a plan, under-predicting is bounded tighter
+        # mapping reuses the cell cache (94-98 against 129-150 core-ns per covered cell, 2026-12-24 23:01 UTC); with
+        # mem its solid cells have fewer fluid links, the spheres nearly touching (links and mapping 209-247 against
+        # 281-329 ns). So the fit over-predicts the bed, by up to 22 % (psm, 2 ranks), and under-predicts the
+        # suspension by up to 13 %: over-predicting is the safe side of a plan, under-predicting is bounded tighter
         rf = c["mlups_without_particles"] * 1e6
         _, rc, rp, _ = cost.rates(t, c["ranks"], method=c.get("method", "psm"))
         seconds = cost.wall_seconds(c["cells"], c["covered_cells"], c.get("particles", 0), 100, rf, rc, rp)
