@@ -47,7 +47,8 @@ DESCRIPTION = ("~54 spheres of d = 8 cells in a periodic cube (phi <= 0.3 placed
                "3 pi mu d U, from the permeability k = mu U / f (U superficial, f the body force). Series: solid "
                "fraction and coupling (the default noble/B2, bounce_back/B3, mem with halfway, central and "
                "interpolated walls); at phi 0.5 a tau series (0.6, 0.8, 1.0) for mem's walls; at phi 0.4-0.6 mem with "
-               "central walls at ~12 cells per diameter (the d = 8 arrangements scaled to the next box size).")
+               "central walls at ~12 cells per diameter (the d = 8 arrangements scaled to the next box size), and at phi 0.6 "
+               "at ~16.")
 REFERENCE = ("Beetstra, van der Hoef & Kuipers, AIChE J. 53 (2007) 489 (after van der Hoef et al., J. Fluid Mech. "
              "528 (2005) 233): F = 10 phi/(1-phi)^2 + (1-phi)^2 (1 + 1.5 sqrt(phi)) + 0.413 Re/(24 (1-phi)^2) "
              "[1/(1-phi) + 3 phi (1-phi) + 8.4 Re^-0.343] / [1 + 10^(3 phi) Re^(-(1+4 phi)/2)]")
@@ -56,7 +57,8 @@ ADVICE = ("For suspensions and beds between phi 0.1 and 0.6 at d = 8: method mem
           "-0.7 / -1.7 / -4.4 / -11.4 % from Beetstra et al. at phi 0.1 ... 0.6, means of three arrangements, eight "
           "from phi 0.4 (standard error 1.2-1.5 %); "
           "within 1.5 % of itself from tau 0.6 to 1.0; at d ~12 +0.6 / -0.9 / -5.3 % at phi 0.4 / 0.5 / 0.6, the same "
-          "eight arrangements scaled: the phi 0.6 deficit falls as 1/d^2, 11.4 (8/12)^2 = 5.1) or halfway walls (+5.3 / +7.1 / +0.9 / -0.5 / -8.5 / "
+          "eight arrangements scaled: the phi 0.6 deficit falls as 1/d^2, 11.4 (8/12)^2 = 5.1; -3.8 % at d ~16, "
+          "1/d^2 2.9, extrapolated from d 12 and 16 -1.9 %: the lattice converges to Beetstra's fit) or halfway walls (+5.3 / +7.1 / +0.9 / -0.5 / -8.5 / "
           "-12.2 %, independent of tau); bounce_back/B3 for fixed arrays up to phi 0.4. mem's interpolated walls "
           "(Bouzidi's rule) move with tau: -18 / -24 % at phi 0.5 / 0.6 and tau 0.8, -9 ... -22 % at phi 0.5 from "
           "tau 0.6 to 1.0. The default noble/B2 leaks more with phi (-7 % at 0.1, -52 % at 0.5, -66 % at 0.6). "
@@ -78,12 +80,14 @@ SEEDS_DENSE = SEEDS + (14, 15, 16, 17, 18)
 COUPLINGS = {"noble_B2": {}, **couplings("bounce_back_B3", "mem", "mem_central", "mem_interpolated")}
 RSA_LIMIT = 0.3  # above it the arrangement is a hard-sphere fluid (RSA jams at 0.38)
 FINE = 12  # the resolution series: the d = 8 arrangements scaled to ~12 cells per diameter (mem_central, phi >= 0.4)
+FINER = 16  # and at phi 0.6, whose deficit is the largest, to ~16: does it fall as 1 / d^2?
 PLAN = {
     "quick": [(0.3, "mem", 11), (0.3, "bounce_back_B3", 11), (0.5, "mem_central", 11)],
     "medium": [(phi, c, seed) for phi in (0.1, 0.2, 0.3, 0.4, 0.5, 0.6) for c in COUPLINGS
                for seed in (SEEDS_DENSE if c == "mem_central" and phi >= 0.4 else SEEDS)] +
               [(0.5, c, SEEDS[0], tau) for c in ("mem", "mem_central", "mem_interpolated") for tau in TAUS] +
-              [(phi, "mem_central", seed, TAU, FINE) for phi in (0.4, 0.5, 0.6) for seed in SEEDS_DENSE],
+              [(phi, "mem_central", seed, TAU, FINE) for phi in (0.4, 0.5, 0.6) for seed in SEEDS_DENSE] +
+              [(0.6, "mem_central", seed, TAU, FINER) for seed in SEEDS_DENSE],
 }
 PLAN["full"] = PLAN["medium"]
 
@@ -238,8 +242,10 @@ def figure(records, out_dir):
         return None
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
     colours = dict(zip(COUPLINGS, ("tab:red", "tab:blue", "tab:green", "tab:orange", "tab:purple")))
-    # a line per coupling at d = 8, and the resolution series (d ~ 12, dashed) of the coupling it was run for
-    series = [(c, D_CELLS, "o-", c) for c in COUPLINGS] + [("mem_central", FINE, "s--", f"mem_central d {FINE}")]
+    # a line per coupling at d = 8, and the resolution series (d ~ 12, dashed; ~16 at phi 0.6 alone, a triangle) of
+    # the coupling they were run for
+    series = [(c, D_CELLS, "o-", c) for c in COUPLINGS] + [("mem_central", FINE, "s--", f"mem_central d {FINE}"),
+                                                          ("mem_central", FINER, "^:", f"mem_central d {FINER}")]
     points = []
     for coupling, d, style, label in series:
         runs = [r for r in records if r["settings"]["coupling"] == coupling and r["settings"]["tau"] == TAU and
@@ -250,11 +256,12 @@ def figure(records, out_dir):
         colour = colours[coupling]
         ratio = [[1 + r["error"] for r in runs if r["settings"]["phi"] == p] for p in phis]
         left.plot([r["settings"]["phi"] for r in runs], [1 + r["error"] for r in runs], ".", color=colour, alpha=0.5)
-        left.plot(phis, [np.mean(x) for x in ratio], style, color=colour, label=label)
+        left.plot(phis, [np.mean(x) for x in ratio], style, color=colour, label=label,
+                  **(dict(ms=9, mec="black") if d == FINER else {}))  # apart from d 12's square below it
         # the dense arrays (phi >= 0.4, where the resolution series runs too), their cost as cell updates: the wall
         # seconds of runs made on a shared machine at other times do not compare
         dense = [(p, x) for p, x in zip(phis, ratio) if p >= 0.35]
-        if not dense:
+        if len(dense) < 3:  # the right panel's mean over phi 0.4-0.6 needs all three
             continue
         updates = np.mean([r["cell_updates"] for r in runs if r["settings"]["phi"] >= 0.35])
         error = np.mean([abs(np.mean(x) - 1) for _, x in dense])
@@ -276,5 +283,6 @@ def figure(records, out_dir):
     right.grid(True, which="both", lw=0.3)
     left.grid(True, which="both", lw=0.3)
     left.legend(fontsize=8)
-    fig.suptitle("random arrays (~54 spheres, 3 arrangements): drag against Beetstra / van der Hoef")
+    fig.suptitle("random arrays (~54 spheres, 3 arrangements, 8 for mem_central from phi 0.4): drag against "
+                 "Beetstra / van der Hoef")
     return save_figure(fig, out_dir, "random_arrays_drag.png")
