@@ -47,8 +47,8 @@ DESCRIPTION = ("~54 spheres of d = 8 cells in a periodic cube (phi <= 0.3 placed
                "3 pi mu d U, from the permeability k = mu U / f (U superficial, f the body force). Series: solid "
                "fraction and coupling (the default noble/B2, bounce_back/B3, mem with halfway, central and "
                "interpolated walls); at phi 0.5 a tau series (0.6, 0.8, 1.0) for mem's walls; at phi 0.4-0.6 mem with "
-               "central walls at ~12 cells per diameter (the d = 8 arrangements scaled to the next box size), and at phi 0.6 "
-               "at ~16.")
+               "central walls at ~12 cells per diameter (the d = 8 arrangements scaled to the next box size), and "
+               "at phi 0.6 at ~16.")
 REFERENCE = ("Beetstra, van der Hoef & Kuipers, AIChE J. 53 (2007) 489 (after van der Hoef et al., J. Fluid Mech. "
              "528 (2005) 233): F = 10 phi/(1-phi)^2 + (1-phi)^2 (1 + 1.5 sqrt(phi)) + 0.413 Re/(24 (1-phi)^2) "
              "[1/(1-phi) + 3 phi (1-phi) + 8.4 Re^-0.343] / [1 + 10^(3 phi) Re^(-(1+4 phi)/2)]")
@@ -58,7 +58,8 @@ ADVICE = ("For suspensions and beds between phi 0.1 and 0.6 at d = 8: method mem
           "from phi 0.4 (standard error 1.2-1.5 %); "
           "within 1.5 % of itself from tau 0.6 to 1.0; at d ~12 +0.6 / -0.9 / -5.3 % at phi 0.4 / 0.5 / 0.6, the same "
           "eight arrangements scaled: the phi 0.6 deficit falls as 1/d^2, 11.4 (8/12)^2 = 5.1; -3.8 % at d ~16, "
-          "1/d^2 2.9, extrapolated from d 12 and 16 -1.9 %: the lattice converges to Beetstra's fit) or halfway walls (+5.3 / +7.1 / +0.9 / -0.5 / -8.5 / "
+          "1/d^2 2.9, extrapolated from d 12 and 16 -1.9 %: the lattice converges to Beetstra's fit) "
+          "or halfway walls (+5.3 / +7.1 / +0.9 / -0.5 / -8.5 / "
           "-12.2 %, independent of tau); bounce_back/B3 for fixed arrays up to phi 0.4. mem's interpolated walls "
           "(Bouzidi's rule) move with tau: -18 / -24 % at phi 0.5 / 0.6 and tau 0.8, -9 ... -22 % at phi 0.5 from "
           "tau 0.6 to 1.0. The default noble/B2 leaks more with phi (-7 % at 0.1, -52 % at 0.5, -66 % at 0.6). "
