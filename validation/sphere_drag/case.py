@@ -52,7 +52,10 @@ ADVICE = ("The box dominates, not the resolution: at Re 20 and d = 8 the periodi
           "(Re 20) and -0.2 % (Re 50) from Schiller-Naumann (which itself differs from Mikhailov & Freire by 8 % at "
           "Re 20); d 8 -> 12 -> 18 moves c_D by +2.0 / +1.0 % at Re 20, +1.2 / +0.3 % at Re 50, and d 12 -> 18 by "
           "-1.0 % at Re 100: at the thesis' d = 18 ours is +13.6 / +10.1 / +7.7 % (Re 20 / 50 / 100) in the H = 4 d "
-          "array (box-free at Re 20 / 50, scaled by d = 8's box factor: +4.2 / +1.3 %), the thesis' +38 / +34 / +95 %. "
+          "array (box-free +4.0 % at Re 20, scaled by d = 12's box factor, and +1.3 % at Re 50 by d = 8's), the "
+          "thesis' +38 / +34 / +95 %. Box-free at Re 20 the error rises with d, +1.1 / +3.0 / +4.0 % at d 8 / 12 / 18 "
+          "(d = 12 from its own H = 6 / 8 d runs: not the scaling): the d = 8 sphere's leak offsets part of the "
+          "drag, and the converged value lies between Schiller-Naumann and Mikhailov & Freire. "
           "Choose d = 8 up to Re ~50 and d >= 12 from Re 100 (d = 8, tau 0.512, blew up), and spend cells on the "
           "width (H >= 8 d). TRT and MRT agree to 0.3 % (MRT 2-4x slower); keep the default PSM pair noble/B2 "
           "(superposition/B2 -4.7 %; both B1 pairings +12-17 %, too solid partial cells at tau 0.56). The sub-cell "
@@ -71,7 +74,7 @@ BLOCK = 16  # steps per thermo output, the drag averaged over them (fix ave/time
 # number 12.5) TRT blew up after 3360 steps (--medium), as the cylinder at Re 100 did.
 PLAN = {
     "quick": [(20, 8, 4)],
-    "medium": [(20, 8, 4), (20, 12, 4), (20, 8, 6), (20, 8, 8),
+    "medium": [(20, 8, 4), (20, 12, 4), (20, 8, 6), (20, 8, 8), (20, 12, 6), (20, 12, 8),
                (50, 8, 4), (50, 12, 4), (50, 8, 6),
                (100, 12, 4), (20, 18, 4), (50, 18, 4), (100, 18, 4)] +
               [(20, 8, 4, v) for v in VARIANTS] +
@@ -141,8 +144,8 @@ def derived_runs(records):
     """Box-free estimates of c_D per series and d (pseudo-runs for the planner, scripts/plan/accuracy.py, and the
     report): where a d has runs at two or more widths, c_D extrapolated linearly in (d/H)^2 through the two widest
     to H -> infinity; at another d of the series with a run at one of those widths H/d, that run scaled by the
-    same box factor c_inf / c_D(H) (the blockage depends on d/H, not on d: geometric similarity), marked
-    `scaled_from`. The cost is that of the runs used."""
+    same box factor c_inf / c_D(H) of the nearest d (in log d) that has its own widths (the blockage depends on
+    d/H and, less, on d), marked `scaled_from`. The cost is that of the runs used."""
     out = []
     by = {}
     for r in records:
@@ -152,6 +155,7 @@ def derived_runs(records):
         by_d = {}
         for r in runs_:
             by_d.setdefault(r["settings"]["d"], {})[r["settings"]["H_over_d"]] = r
+        ladders = [d for d, by_w in by_d.items() if len(by_w) >= 2]
         for d, by_w in sorted(by_d.items()):
             if len(by_w) < 2:
                 continue
@@ -160,7 +164,8 @@ def derived_runs(records):
             out.append(_box_free_run(r2, c_inf, [r1, r2], {"H_over_d": "inf"}))
             for d_other, by_w_other in sorted(by_d.items()):
                 common = sorted(set(by_w_other) & set(by_w))
-                if d_other == d or len(by_w_other) > 1 or not common:
+                nearest = min(ladders, key=lambda x: abs(math.log(x / d_other)))
+                if d_other == d or len(by_w_other) > 1 or not common or nearest != d:
                     continue
                 w = common[-1]
                 factor = c_inf / by_w[w]["value"]
