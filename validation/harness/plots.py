@@ -16,8 +16,10 @@ def save_figure(fig, out_dir, name, rect=None):
     return path
 
 
-def plot_case(c, out_dir):
-    """The PNG's path, or None when the case has no runs or matplotlib is missing."""
+def plot_case(c, out_dir, split_by=()):
+    """The PNG's path, or None when the case has no runs or matplotlib is missing. split_by: settings (a case's
+    PLOT_SPLIT) that part a series into lines, so that a line follows one study axis (e.g. the resolution at one
+    box width) instead of zig-zagging through two."""
     if not c["runs"]:
         return None
     try:
@@ -30,7 +32,8 @@ def plot_case(c, out_dir):
     by_q = {}
     for r in c["runs"]:
         if r["error"] is not None and not r.get("check"):
-            by_q.setdefault(f"{r['series']}: {r['quantity']}", []).append(r)
+            part = "".join(f" {k} {r['settings'][k]}" for k in split_by if k in r["settings"])
+            by_q.setdefault(f"{r['series']}{part}: {r['quantity']}", []).append(r)
     # One colour and marker per series (20 colours x 5 markers), the legend beside the axes, and each series
     # numbered at its cheapest point instead of every point named: names overlap where runs cost about the same.
     colours, markers = plt.get_cmap("tab20").colors, "osD^v"

@@ -104,7 +104,7 @@ def _case_section(c, out_dir):
     png = figure and figure(c["runs"], out_dir)
     if png:
         lines += [f"![{c['case']}: {os.path.basename(png)}]({os.path.basename(png)})", ""]
-    png = plot_case(c, out_dir)
+    png = plot_case(c, out_dir, getattr(load_case(c["case"]), "PLOT_SPLIT", ()))
     if png:
         lines += [f"![{c['case']}: error against cost]({os.path.basename(png)})", ""]
     return lines

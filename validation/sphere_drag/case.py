@@ -67,6 +67,7 @@ DEFAULTS = dict(collision="trt", method="psm", solid_operator="noble", weighting
 VARIANTS = {"mrt": {"collision": "mrt"},
             **couplings("noble_B1", "superposition_B2", "superposition_B1", "mem", "bounce_back_B3"),
             "subcells0": {"subcells": 0}}
+PLOT_SPLIT = ("H_over_d",)  # the error-against-cost plot: a line per box width, along the resolution
 CONVECTIVE_TIMES = 30  # run length in d/u; evaluate() reports the drift of the last fifth
 BLOCK = 16  # steps per thermo output, the drag averaged over them (fix ave/time)
 
