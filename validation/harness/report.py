@@ -99,12 +99,13 @@ def _case_section(c, out_dir):
         reasons.setdefault(r["series"], set()).add(r.get("tolerance_reason", "—"))
     lines.append("Tolerances: " + " ".join(f"{s}: {'; '.join(sorted(v))}." for s, v in reasons.items()))
     lines.append("")
-    lines += derived_notes(load_case(c["case"]), c["runs"])
-    figure = getattr(load_case(c["case"]), "figure", None)  # the case's own plot of its measurements
+    case = load_case(c["case"])
+    lines += derived_notes(case, c["runs"])
+    figure = getattr(case, "figure", None)  # the case's own plot of its measurements
     png = figure and figure(c["runs"], out_dir)
     if png:
         lines += [f"![{c['case']}: {os.path.basename(png)}]({os.path.basename(png)})", ""]
-    png = plot_case(c, out_dir, getattr(load_case(c["case"]), "PLOT_SPLIT", ()))
+    png = plot_case(c, out_dir, getattr(case, "PLOT_SPLIT", ()))
     if png:
         lines += [f"![{c['case']}: error against cost]({os.path.basename(png)})", ""]
     return lines

@@ -145,8 +145,8 @@ def derived_runs(records):
     """Box-free estimates of c_D per series and d (pseudo-runs for the planner, scripts/plan/accuracy.py, and the
     report): where a d has runs at two or more widths, c_D extrapolated linearly in (d/H)^2 through the two widest
     to H -> infinity; at another d of the series with a run at one of those widths H/d, that run scaled by the
-    same box factor c_inf / c_D(H) of the nearest d (in log d) that has its own widths (the blockage depends on
-    d/H and, less, on d), marked `scaled_from`. The cost is that of the runs used."""
+    same box factor c_inf / c_D(H) of the nearest d (in log d) that has its own widths, one of them that H/d (the
+    blockage depends on d/H and, less, on d), marked `scaled_from`. The cost is that of the runs used."""
     out = []
     by = {}
     for r in records:
@@ -156,19 +156,18 @@ def derived_runs(records):
         by_d = {}
         for r in runs_:
             by_d.setdefault(r["settings"]["d"], {})[r["settings"]["H_over_d"]] = r
-        ladders = [d for d, by_w in by_d.items() if len(by_w) >= 2]
-        for d, by_w in sorted(by_d.items()):
-            if len(by_w) < 2:
-                continue
+        ladders = {d: by_w for d, by_w in by_d.items() if len(by_w) >= 2}
+        # each single-width d is scaled by the nearest ladder that shares its width
+        source = {d_other: min((d for d in ladders if set(ladders[d]) & set(by_w_other)),
+                               key=lambda d: abs(math.log(d / d_other)), default=None)
+                  for d_other, by_w_other in by_d.items() if d_other not in ladders}
+        for d, by_w in sorted(ladders.items()):
             (w1, r1), (w2, r2) = sorted(by_w.items())[-2:]
             c_inf = unbounded(w1, r1["value"], w2, r2["value"])
             out.append(_box_free_run(r2, c_inf, [r1, r2], {"H_over_d": "inf"}))
-            for d_other, by_w_other in sorted(by_d.items()):
-                common = sorted(set(by_w_other) & set(by_w))
-                nearest = min(ladders, key=lambda x: abs(math.log(x / d_other)))
-                if d_other == d or len(by_w_other) > 1 or not common or nearest != d:
-                    continue
-                w = common[-1]
+            for d_other in sorted(d_other for d_other, d_src in source.items() if d_src == d):
+                by_w_other = by_d[d_other]
+                w = sorted(set(by_w_other) & set(by_w))[-1]
                 factor = c_inf / by_w[w]["value"]
                 rr = by_w_other[w]
                 used = [rr] + [q for q in (by_w[w], r1, r2) if q is not rr]
