@@ -58,11 +58,11 @@ struct Psm {
 
   void solid_cell(Block& f, const Block& f0, int j, const CellCoverage& cc) const {
     double rho = 0, j0[3] = {0, 0, 0};
-    LBM_UNROLL for (int i = 0; i < Q; ++i) {
+    LBM_UNROLL for (int i = 0; i < Q; ++i) {  // zero components of c_i skipped, as in block_moments
       rho += f0[i][j];
-      j0[0] += cx[i] * f0[i][j];
-      j0[1] += cy[i] * f0[i][j];
-      j0[2] += cz[i] * f0[i][j];
+      if (cx[i] != 0) j0[0] += cx[i] * f0[i][j];
+      if (cy[i] != 0) j0[1] += cy[i] * f0[i][j];
+      if (cz[i] != 0) j0[2] += cz[i] * f0[i][j];
     }
     double Btot = 0;
     for (int m = 0; m < cc.count; ++m) Btot += cc.B[m];
@@ -120,8 +120,8 @@ struct Psm {
         const double b0 = -1.5 * (us[0] * us[0] + us[1] * us[1] + us[2] * us[2] - usq);
         out[0] += B * w[0] * rho * b0;
         LBM_UNROLL for (int i = 1; i < Q; i += 2) {
-          const double cs = cx[i] * us[0] + cy[i] * us[1] + cz[i] * us[2];
-          const double cf = cx[i] * u[0] + cy[i] * u[1] + cz[i] * u[2];
+          const double cs = c_dot(i, us[0], us[1], us[2]);
+          const double cf = c_dot(i, u[0], u[1], u[2]);
           const double a = 3.0 * (cs + cf), b = 4.5 * (cs * cs - cf * cf) + b0;
           const double d = f0[i + 1][j] - f0[i][j];  // inv(i) = i + 1 (lbm/core/d3q19.h asserts the pairing)
           out[i] += B * (d + w[i] * rho * (a + b));
@@ -130,7 +130,7 @@ struct Psm {
         for (int k = 0; k < 3; ++k) mom[k] = rho * (us[k] + u[k]) - 2.0 * j0[k];
       } else if constexpr (Op == PsmSolidOperator::BounceBack) {
         LBM_UNROLL for (int i = 1; i < Q; i += 2) {
-          const double cs = cx[i] * us[0] + cy[i] * us[1] + cz[i] * us[2];
+          const double cs = c_dot(i, us[0], us[1], us[2]);
           const double o = f0[i + 1][j] - f0[i][j] + 6.0 * w[i] * rho * cs;
           out[i] += B * o;
           out[i + 1] -= B * o;
