@@ -67,7 +67,9 @@ ADVICE = ("method mem (with mem_cells, the default: the covered and fresh cells'
           "channel, nor does a 6 d column (--full: plateau 0.92, 0.95 of the weight at 3.8 u_mf, 0.87 / 0.76 on "
           "the way down; its bed lifts as a plug at 1.9 u_mf, the interior still packed), nor d = 12 or tau 0.52 (one-off "
           "ladders: 0.88 and 0.86 back down at 1.9 u_mf), nor a perforated plate as the distributor (0.83 of the "
-          "weight on the spheres back down), nor a 10 d column of 600 spheres (plateau 0.943).")
+          "weight on the spheres back down), nor a 10 d column of 600 spheres (plateau 0.943). Friction holds part of "
+          "the supported bed (one-off ladders without friction: plateau 0.967; psm noble 0.968, frictionless 0.979 "
+          "but 2x u_mf); the bed coming down circulates as a spouted bed, spheres drawn into the channel.")
 
 DX, DT = 1e-3, 1e-3  # m, s: a lattice velocity is 1 m/s, a lattice pressure 1000 Pa
 RHO_F, RHO_P = 1000.0, 2000.0
