@@ -65,6 +65,7 @@ CoupledFluid::CoupledFluid(MPI_Comm world, const CouplingConfig& c, const std::a
                                   : c.mem_walls == MemWalls::central    ? lbm::MemWalls::Central
                                                                          : lbm::MemWalls::Halfway);
       mem_->set_cell_exchange(c.mem_cells);
+      if (!shapes.empty()) mem_->set_templates(shapes);
       coupling_.reset(mem_);
       solver_->set_coupling(mem_);
     } else {

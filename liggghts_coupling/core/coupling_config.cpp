@@ -323,8 +323,6 @@ CouplingConfig parse_coupling_args(int narg, const char* const* arg) {
   if (c.tau && c.dt) throw CouplingError("give either 'tau' or 'dt', not both");
   if (!c.tau && !c.dt)
     throw CouplingError("missing keyword 'tau' (relaxation time) or 'dt' (LBM time step, s): give exactly one");
-  if (c.shape_template() && c.method == Method::mem)
-    throw CouplingError("keyword 'shape': template is available with method psm only (method mem sees spheres)");
   if (c.precision == Precision::float_ && c.method == Method::mem)
     throw CouplingError("keyword 'precision': float is available with method psm only (method mem needs precision "
                         "double)");

@@ -106,7 +106,7 @@ FixLbmCouple::FixLbmCouple(LAMMPS *lmp, int narg, char **arg) :
   }
   if (m.config.method == lc::Method::mem && m.config.mode != lc::Mode::none) {
     m.last.activate();
-    comm_forward = lc::LastMapping::kValues;
+    comm_forward = std::max(comm_forward, lc::LastMapping::kValues);  // templates: the poses too
   }
   restart_global = 1;
   restart_peratom = 1;

@@ -158,7 +158,7 @@ coupling_bodies_test(rod_turns_broadside_np2 2 long)
 
 # Bodies seen as voxel templates (run_templates.py, `shape template`): fixed clump vs its template (forces; sampled
 # and closed form), a template body in Couette flow (against gamma/2 and its union's rate), np 1/2/4 trajectories
-# of a template body crossing cuts and a periodic face.
+# of a template body crossing cuts and a periodic face; the same fixed clump and trajectories with method mem.
 function(coupling_templates_test case ranks)
   add_test(NAME coupling_templates_${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_templates.py ${case}
@@ -173,6 +173,8 @@ coupling_templates_test(template_closed_form_drag_np2 2)
 coupling_templates_test(template_couette_rotation_np2 2)
 coupling_templates_test(template_spin_follows_body_np2 2)
 coupling_templates_test(template_rank_independence 4)
+coupling_templates_test(template_vs_union_mem_np2 2)
+coupling_templates_test(template_rank_independence_mem 4)
 coupling_templates_test(template_tag_order_np4 4)
 coupling_templates_test(two_templates_np2 2)
 coupling_templates_test(error_template_input 1)

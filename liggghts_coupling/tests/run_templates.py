@@ -131,6 +131,56 @@ def template_vs_union_45deg_np2(ctx):
     check(tr <= 3e-3, "45 degrees: torque on a centrosymmetric template %.3g F_x a" % tr)
 
 
+# --- method mem: the fixed dumbbell's template makes solid the cells the union does, up to the digitisation ------
+# A cell is solid when its centre lies in a solid voxel, a voxel when its centre lies in the union: a cell that
+# the template and the union see differently has its centre and its voxel's centre (at most half a voxel's
+# diagonal apart, sqrt(3)/8 cell) on either side of the surface, so within sqrt(3)/8 cell of it. That is checked
+# cell by cell on the solid fields. Halfway walls: the drag follows the solid cells, the staircase's drag scaling
+# with its size (Stokes, dF/F = dV/(3V), as above): the union's times (V_t/V_u)^(1/3), within 1 % for how the few
+# cells that differ lie. Interpolated walls: the wall follows the surface, found from the template's signed
+# distance field, which is at most 0.37 voxel (0.09 cell) too large in magnitude (lbm/geometry/template_shape.h):
+# the union's times (V_vox/V_union)^(1/3) within 0.09 / 4 cells of the radius, 2.3 % (halfway walls on the
+# template would be 3.4 % off).
+def solid_cells(ctx, name):
+    import h5py
+    with h5py.File(os.path.join(ctx.workdir, "%s_%08d.h5" % (name, STEPS)), "r") as f:
+        return f["solid"][...] > 0.5  # (z, y, x)
+
+
+def union_distance(shape, spheres):
+    """min over the spheres of |c - x_k| - r_k at the cell centres c [cells]: a lower bound of the distance to
+    the union's surface, exact outside the union (the spheres [(x, y, z, r)] [m] about CENTRE)."""
+    z, y, x = np.indices(shape) + 0.5
+    d = np.full(shape, np.inf)
+    for sx, sy, sz, r in spheres:
+        cx, cy, cz = (CENTRE[0] + sx) / DX, (CENTRE[1] + sy) / DX, (CENTRE[2] + sz) / DX
+        d = np.minimum(d, np.sqrt((x - cx) ** 2 + (y - cy) ** 2 + (z - cz) ** 2) - r / DX)
+    return d
+
+
+@case
+def template_vs_union_mem_np2(ctx):
+    aligned = [(-A, 0, 0, R), (A, 0, 0, R)]
+    kw, _, scale = dumbbell_template(ctx)
+    for walls in ("halfway", "interpolated"):
+        fix = "method mem mem_walls %s " % walls
+        u, _, vol_u = fixed_force(ctx, aligned, "union_mem_" + walls, fix=fix)
+        t, _, vol_t = fixed_force(ctx, aligned, "template_mem_" + walls, fix=kw + fix)
+        su, st = solid_cells(ctx, "union_mem_" + walls), solid_cells(ctx, "template_mem_" + walls)
+        differ = su != st
+        far = np.abs(union_distance(su.shape, aligned))[differ].max() if differ.any() else 0.0
+        print("%s walls: %d solid cells (union), %d (template), %d differ, the farthest %.3f cells from the "
+              "surface" % (walls, su.sum(), st.sum(), differ.sum(), far))
+        check(far <= math.sqrt(3) / 8 + 1e-9, "mem template: a cell %.3f cells from the surface differs" % far)
+        print("drag, mem template / union (%s walls): %.5f" % (walls, t["fx"] / u["fx"]))
+        if walls == "halfway":
+            report("drag, mem template vs union x (V_t/V_u)^1/3 (halfway walls)", u["fx"] * (vol_t / vol_u) ** (1 / 3.),
+                   t["fx"], 1e-2)
+        else:
+            report("drag, mem template vs union x (V_vox/V_union)^1/3 (interpolated walls)", u["fx"] * scale, t["fx"],
+                   0.023)
+
+
 # --- the same fixed template body with the closed-form fraction (subcells 0) --------------------------------------
 # subcells 0 gives a template's cells eps = clamp(1/2 - s) from the signed distance s of their centres
 # (lbm/geometry/template_shape.h). Summed, that counts the volume too large by (A'(0+) + A'(0-)) / 48, A(s) the area of the
@@ -203,13 +253,26 @@ def template_couette_rotation_np2(ctx):
 # template straddles it by the end): a two-sphere clump does not fix the spin about its axis, which the body's
 # quaternion carries (template_poses.h). Tolerance 1e-10 m as for unions (LIGGGHTS' own multisphere differs by
 # ~2e-12 m; a round-off-driven spin about the axis gave 4e-9 m).
-@case
-def template_rank_independence(ctx):
+def spinning_dumbbell(ctx):
+    """The template's fix keywords and the body of the rank-independence runs."""
     c = A / math.sqrt(3)
     spheres = [(-c, -c, -c, R), (c, c, c, R)]
     kw, _ = write_template(ctx, "dumbbell", spheres)
-    extra = body("a", spheres, (2.2e-3, 1.6e-3, 1.2e-3), vel=(0.006, 0.001, 0.004), omega=(2.0, -1.0, 3.0))
+    return kw, body("a", spheres, (2.2e-3, 1.6e-3, 1.2e-3), vel=(0.006, 0.001, 0.004), omega=(2.0, -1.0, 3.0))
+
+
+@case
+def template_rank_independence(ctx):
+    kw, extra = spinning_dumbbell(ctx)
     check_rank_independence(ctx, extra, "buoyancy no " + kw)
+
+
+# The same with method mem (interpolated walls: the links' wall points from the template's distance field): the
+# solid cells, the links and the fresh cells' refill and momentum, across the cuts and the periodic face.
+@case
+def template_rank_independence_mem(ctx):
+    kw, extra = spinning_dumbbell(ctx)
+    check_rank_independence(ctx, extra, "buoyancy no method mem mem_walls interpolated " + kw)
 
 
 # --- a collinear clump's template spins with the body ---------------------------------------------------------

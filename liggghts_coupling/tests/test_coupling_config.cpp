@@ -363,8 +363,8 @@ TEST(CouplingConfig, Shape) {
   EXPECT_EQ(error_with({"shape", "template", "grain.vox"}),
             "keyword 'shape template' expects a clump file (written by lbm-shapes clump) after the voxel file "
             "grain.vox, got nothing");
-  EXPECT_EQ(error_with({"shape", "template", "g.vox", "g.in", "method", "mem"}),
-            "keyword 'shape': template is available with method psm only (method mem sees spheres)");
+  EXPECT_EQ(parse_with({"shape", "template", "g.vox", "g.in", "method", "mem"}).templates.size(), 1u)
+      << "method mem sees templates too";
   EXPECT_EQ(parse_with({"shape", "template", "g.vox", "g.in", "subcells", "0"}).subcells, 0)
       << "templates take the closed form too (signed distance)";
 }

@@ -243,7 +243,7 @@ std::vector<std::uint8_t> Solver::solid_mask() const {
   std::vector<std::uint8_t> mask(grid_.interior_cells());
   for (int z = 0; z < n[2]; ++z)
     for (int y = 0; y < n[1]; ++y)
-      for (int x = 0; x < n[0]; ++x) mask[grid_.interior_index(x, y, z)] = solid_[grid_.index(x, y, z)];
+      for (int x = 0; x < n[0]; ++x) mask[grid_.interior_index(x, y, z)] = is_solid(x, y, z) ? 1 : 0;
   return mask;
 }
 

@@ -71,6 +71,8 @@ class Solver {
   void moments(int x, int y, int z, double& rho, std::array<double, 3>& u) const;
   // Dense interior fields, x fastest: rho (1 value per cell) and u (3 per cell); solid cells get rho 1, u 0.
   void macroscopic(std::vector<double>& rho, std::vector<double>& u) const;
+  // Dense interior mask, x fastest: 1 in the static solid cells and in those the coupling makes solid (MEM's
+  // particle cells at its last mapping), else 0.
   std::vector<std::uint8_t> solid_mask() const;
 
   // Collective over the communicator.

@@ -35,11 +35,11 @@ struct Particle {
   // lbm/src/coupling/psm/body_coverage.cpp. MEM needs no union: a cell is solid when its centre is inside any
   // sphere.)
   long body = -1;
-  // Voxel template the body is seen as instead of its union (index into PsmCoupling::set_templates), or -1, and its
-  // pose (lbm/geometry/template_shape.h): the same for all spheres of one image of the body, so spheres with the same
-  // body and the same pose.x are one image. The cells the posed template covers go to the nearest of the body's
-  // spheres in the list (equal: the smaller id), with its rigid velocity and torque arm as above. (PSM only:
-  // lbm/src/coupling/psm/template_coverage.cpp.)
+  // Voxel template the body is seen as instead of its union (index into the coupling's set_templates), or -1, and
+  // its pose (lbm/geometry/template_shape.h): the same for all spheres of one image of the body, so spheres with the
+  // same body and the same pose.x are one image. The cells the posed template covers go to the nearest of the body's
+  // spheres in the list (equal: the smaller id), with its rigid velocity and torque arm as above
+  // (lbm/src/coupling/psm/template_coverage.cpp, lbm/src/coupling/mem/mem_templates.cpp).
   int shape = -1;
   ShapePose pose{};
 };

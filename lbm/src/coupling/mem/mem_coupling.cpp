@@ -10,6 +10,7 @@
 
 #include <mpi.h>
 
+#include "coupling/mem/rigid_cells.h"
 #include "kernels/make_sweeps.h"
 #include "lbm/core/d3q19.h"
 #include "lbm/core/error.h"
@@ -18,6 +19,8 @@
 namespace lbm {
 
 using namespace d3q19;
+using mem::interior;
+using mem::rigid_velocity;
 
 namespace {
 constexpr std::int32_t kFluid = -1, kFresh = -2;
@@ -27,16 +30,6 @@ constexpr std::int32_t kFluid = -1, kFresh = -2;
 // d = 8 swung by -118 / +114 % after 16000 steps). From 0.05 on it stays bounded; the wall of those links moves at
 // most 0.05 cells.
 constexpr double kMinCentralFraction = 0.05;
-
-// Rigid-body velocity v + omega x r.
-std::array<double, 3> rigid_velocity(const Particle& p, const std::array<double, 3>& r) {
-  return {p.v[0] + p.omega[1] * r[2] - p.omega[2] * r[1], p.v[1] + p.omega[2] * r[0] - p.omega[0] * r[2],
-          p.v[2] + p.omega[0] * r[1] - p.omega[1] * r[0]};
-}
-
-bool interior(const LocalGrid& g, const Int3& c) {
-  return c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] < g.size[0] && c[1] < g.size[1] && c[2] < g.size[2];
-}
 
 // The fraction q of the link from d = x - x_c (outside the sphere) along c to the surface, the smaller root of
 // |d + q c|^2 = R^2; in [0, 1) when x + c is inside.
@@ -91,7 +84,7 @@ void MemCoupling::map(const LocalGrid& grid, const std::uint8_t* wall, double* f
   const Int3 lo = grid.offset;
   for (std::size_t n = 0; n < particles_.size(); ++n) {
     const Particle& p = particles_[n];
-    if (!(p.radius > 0)) continue;
+    if (!(p.radius > 0) || p.shape >= 0) continue;  // templates: map_template_cells
     Int3 a{}, b{};
     for (int d = 0; d < 3; ++d) {
       a[d] = std::max(-1, static_cast<int>(std::ceil(p.x[d] - p.radius - 0.5)) - lo[d]);
@@ -110,6 +103,8 @@ void MemCoupling::map(const LocalGrid& grid, const std::uint8_t* wall, double* f
           if (interior(grid, {x, y, z})) ++covered_interior_;
         }
   }
+
+  map_template_cells(grid, wall);
 
   // Fresh cells: solid at the last mapping, fluid now, in the interior (refilled here) and in the ghost layer
   // (refilled by their rank). Marked first, so that no fresh cell lends its (stale) density to a neighbour's refill.
@@ -156,7 +151,8 @@ void MemCoupling::map(const LocalGrid& grid, const std::uint8_t* wall, double* f
       bool second = false;  // x2 = x - c_i is a fluid node
       if (walls_ != MemWalls::Halfway) {
         second = !wall[k2] && owner_[k2] == kFluid;
-        q = wall_fraction(d, i, p.radius);
+        q = p.shape >= 0 ? template_wall_fraction(p, {lo[0] + xl[0] + 0.5, lo[1] + xl[1] + 0.5, lo[2] + xl[2] + 0.5}, i)
+                         : wall_fraction(d, i, p.radius);
         if (q < 0.5 && !second) q = 0.5;  // no second fluid node: halfway
         link_weights_ += w[i];
       }

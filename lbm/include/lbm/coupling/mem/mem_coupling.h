@@ -78,6 +78,11 @@ class MemCoupling : public ParticleCoupling {
   // its fluid, a cell it uncovers (refilled at rho u_s) takes rho u_s from it. Off unless set (fix lbm_couple sets it
   // unless given mem_cells no).
   void set_cell_exchange(bool on) { exchange_cells_ = on; }
+  // Voxel templates for the particles with Particle::shape >= 0 (index into shapes): the cells whose centre lies in
+  // a solid voxel of the posed template are solid, each given to the nearest sphere of its body image
+  // (lbm/src/coupling/mem/mem_templates.cpp). Interpolated and central walls find the wall on a link from the
+  // template's signed distance field (built here for them).
+  void set_templates(std::vector<TemplateShape> shapes);
 
   // The solver's hooks: the plain fluid sweeps; before each sweep the mapping (map, then before an odd sweep the
   // refreshed ghosts and this step's links filled again); after it the bounce-back on the links (fill after an even
@@ -132,12 +137,17 @@ class MemCoupling : public ParticleCoupling {
   void refill(const LocalGrid& grid, const SolidCell& c, const std::uint8_t* wall, double* f, bool swapped,
               const std::unordered_map<long long, double>& ghost_density) const;
   void accumulate(const double* f, double sign, std::size_t begin, std::size_t end);
+  // The solid cells of the template particles (after the spheres': a cell a sphere holds stays the sphere's).
+  void map_template_cells(const LocalGrid& grid, const std::uint8_t* wall);
+  // The fraction q of the link from the fluid cell centre x along c_i to template particle p's surface.
+  double template_wall_fraction(const Particle& p, const std::array<double, 3>& x, int i) const;
   void exchange_cells(const LocalGrid& grid, const double* f, bool swapped, const std::vector<const SolidCell*>& fresh);
   // Interpolated and central walls: the mass the links added this sweep (excess, this rank's) over the sum of w_i of all
   // links, over all ranks.
   double excess_per_weight(double excess) const;
 
   MemWalls walls_;
+  std::vector<TemplateShape> shapes_;  // set_templates
   std::size_t stride_ = 0;
   MPI_Comm comm_ = MPI_COMM_NULL;
   std::vector<std::int32_t> owner_;  // per padded cell: the particle whose sphere holds its centre, -1 none
