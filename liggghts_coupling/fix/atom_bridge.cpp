@@ -70,7 +70,8 @@ void AtomBridge::gather(CoupledFluid &fluid, const TemplatePoses &templates, con
     }
     p.id = atom->tag ? atom->tag[i] : i;
     p.body = bodies_.body_of(i);
-    if (templates.active() && p.body >= 0) overlaps = p.radius > 0 && templates.set_pose(i, p, u, g);
+    if (templates.active() && p.body >= 0)
+      overlaps = p.radius > 0 && templates.set_pose(last ? last->pose(i) : templates.row(i), xi, p, u, g);
     if (!overlaps) continue;
     ps.push_back(p);
     atom_of_.push_back(i);

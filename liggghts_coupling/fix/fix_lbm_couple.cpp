@@ -105,8 +105,8 @@ FixLbmCouple::FixLbmCouple(LAMMPS *lmp, int narg, char **arg) :
     comm_reverse = std::max(lc::AtomBridge::kColumns, lc::TemplatePoses::kValues);
   }
   if (m.config.method == lc::Method::mem && m.config.mode != lc::Mode::none) {
-    m.last.activate();
-    comm_forward = std::max(comm_forward, lc::LastMapping::kValues);  // templates: the poses too
+    m.last.activate(m.templates.active());
+    comm_forward = std::max(comm_forward, m.last.values());
   }
   restart_global = 1;
   restart_peratom = 1;
@@ -245,7 +245,7 @@ void FixLbmCouple::gather_particles()
   const double t0 = MPI_Wtime();
   if (m.templates.active()) or_fail([&] { m.templates.share(m.bodies); });
   m.bridge.gather(*m.fluid, m.templates);
-  m.last.record();
+  m.last.record(m.templates);
   m.timers.gather += MPI_Wtime() - t0;
 }
 

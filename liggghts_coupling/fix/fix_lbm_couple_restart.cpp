@@ -161,6 +161,6 @@ int FixLbmCouple::size_restart(int /*i*/)
 
 int FixLbmCouple::maxsize_restart()
 {
-  return 1 + lc::AtomBridge::kColumns + (impl_->last.active() ? lc::LastMapping::kValues : 0);
+  return 1 + lc::AtomBridge::kColumns + (impl_->last.active() ? impl_->last.values() : 0);
 }
 

@@ -21,7 +21,7 @@ LastMapping::~LastMapping()
   memory->destroy(rows_);
 }
 
-void LastMapping::record()
+void LastMapping::record(const TemplatePoses &templates)
 {
   if (!active_) return;
   double **xa = atom->x, **va = atom->v, **wa = atom->omega;
@@ -33,6 +33,8 @@ void LastMapping::record()
       r[4 + k] = va[i][k];
       r[7 + k] = wa[i][k];
     }
+    if (poses_)
+      for (int k = 0; k < TemplatePoses::kValues; k++) r[kMotion + k] = templates.row(i)[k];
   }
 }
 
@@ -48,33 +50,33 @@ void LastMapping::share()
 
 void LastMapping::grow(int nmax)
 {
-  if (active_) memory->grow(rows_, nmax, kValues, "lbm_couple:last_mapping");
+  if (active_) memory->grow(rows_, nmax, values(), "lbm_couple:last_mapping");
 }
 
 void LastMapping::copy(int i, int j)
 {
   if (!active_) return;
-  for (int k = 0; k < kValues; k++) rows_[j][k] = rows_[i][k];
+  for (int k = 0; k < values(); k++) rows_[j][k] = rows_[i][k];
 }
 
 void LastMapping::clear(int i)
 {
   if (!active_) return;
-  for (int k = 0; k < kValues; k++) rows_[i][k] = 0.0;
+  for (int k = 0; k < values(); k++) rows_[i][k] = 0.0;
 }
 
 int LastMapping::pack_exchange(int i, double *buf) const
 {
   if (!active_) return 0;
-  for (int k = 0; k < kValues; k++) buf[k] = rows_[i][k];
-  return kValues;
+  for (int k = 0; k < values(); k++) buf[k] = rows_[i][k];
+  return values();
 }
 
 int LastMapping::unpack_exchange(int nlocal, const double *buf)
 {
   if (!active_) return 0;
-  for (int k = 0; k < kValues; k++) rows_[nlocal][k] = buf[k];
-  return kValues;
+  for (int k = 0; k < values(); k++) rows_[nlocal][k] = buf[k];
+  return values();
 }
 
 int LastMapping::pack_restart(int i, double *buf) const
@@ -97,21 +99,21 @@ int LastMapping::pack_forward(int n, const int *list, double *buf, int pbc_flag,
     const double *r = rows_[list[i]];
     buf[m++] = r[0];
     for (int k = 0; k < 3; k++) buf[m++] = pbc_flag ? r[1 + k] + shift[k] : r[1 + k];
-    for (int k = 4; k < kValues; k++) buf[m++] = r[k];
+    for (int k = 4; k < values(); k++) buf[m++] = r[k];
   }
-  return kValues;
+  return values();
 }
 
 void LastMapping::unpack_forward(int n, int first, const double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++)
-    for (int k = 0; k < kValues; k++) rows_[i][k] = buf[m++];
+    for (int k = 0; k < values(); k++) rows_[i][k] = buf[m++];
 }
 
 double LastMapping::memory_usage() const
 {
-  return active_ ? static_cast<double>(atom->nmax) * kValues * sizeof(double) : 0.0;
+  return active_ ? static_cast<double>(atom->nmax) * values() * sizeof(double) : 0.0;
 }
 
 }  // namespace liggghts_coupling

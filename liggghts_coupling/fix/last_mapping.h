@@ -8,17 +8,19 @@
    steps on with `every`), so these rows go into the restart file and,
    after it, rebuild that mapping (CoupledFluid::restore_last_mapping).
 
-   Per atom a row of kValues: [0] 1 if the atom was in the group at the
+   Per atom a row of values(): [0] 1 if the atom was in the group at the
    last mapping, [1..3] x [m], [4..6] v [m/s], [7..9] omega [1/s], as
-   the owned atom had them. After a restart the owned rows are sent to
-   the ghosts, the positions shifted across periodic faces as LIGGGHTS
+   the owned atom had them, and with voxel templates [10..18] its body's
+   pose row then (TemplatePoses). After a restart the owned rows are sent
+   to the ghosts, the positions shifted across periodic faces as LIGGGHTS
    shifts its ghost positions (x + pbc * box length), so every image is
-   where it was.
+   where it was (a pose's origin is moved to the atom's image when used).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_LBM_LAST_MAPPING_H
 #define LMP_LBM_LAST_MAPPING_H
 
+#include "fix/template_poses.h"
 #include "pointers.h"
 
 namespace LAMMPS_NS {
@@ -29,18 +31,23 @@ namespace liggghts_coupling {
 
 class LastMapping : protected LAMMPS_NS::Pointers {
  public:
-  static constexpr int kValues = 10;
+  static constexpr int kMotion = 10;  // the flag, x, v, omega
 
   // owner: the fix whose forward communication moves the rows (its pack/unpack_comm call the ones below).
   LastMapping(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::Fix *owner, int groupbit);
   ~LastMapping() override;
 
-  // Only method mem needs the rows; while inactive every call below does nothing and packs no value.
-  void activate() { active_ = true; }
+  // Only method mem needs the rows; while inactive every call below does nothing and packs no value. poses: the
+  // rows hold the template poses too.
+  void activate(bool poses) {
+    active_ = true;
+    poses_ = poses;
+  }
   bool active() const { return active_; }
+  int values() const { return kMotion + (poses_ ? TemplatePoses::kValues : 0); }
 
-  // At each mapping: the rows of the owned atoms.
-  void record();
+  // At each mapping: the rows of the owned atoms (the poses from templates, shared for this mapping).
+  void record(const TemplatePoses &templates);
   // After a restart: the owned rows to the ghosts. Collective.
   void share();
   bool communicating() const { return communicating_; }
@@ -49,6 +56,7 @@ class LastMapping : protected LAMMPS_NS::Pointers {
   double *x(int i) const { return rows_[i] + 1; }
   double *v(int i) const { return rows_[i] + 4; }
   double *omega(int i) const { return rows_[i] + 7; }
+  const double *pose(int i) const { return rows_[i] + kMotion; }  // with poses only
 
   // The per-atom rows (the fix's grow_arrays ...), their moves with the atoms, the restart file and the forward
   // communication (values per atom, as LIGGGHTS 3.8's Comm sizes its messages).
@@ -67,6 +75,7 @@ class LastMapping : protected LAMMPS_NS::Pointers {
   LAMMPS_NS::Fix *owner_;
   const int groupbit_;
   bool active_ = false;
+  bool poses_ = false;
   bool communicating_ = false;
   double **rows_ = nullptr;
 };

@@ -224,13 +224,13 @@ void TemplatePoses::share(const MultisphereBodies &bodies)
 
 /* ---------------------------------------------------------------------- */
 
-bool TemplatePoses::set_pose(int i, lbm::Particle &p, const lbm::Units &u, const lbm::LocalGrid &g) const
+bool TemplatePoses::set_pose(const double *s, const double *x, lbm::Particle &p, const lbm::Units &u,
+                             const lbm::LocalGrid &g) const
 {
-  const double *s = pose_[i];
   if (s[0] == 0) {
     char m[200];
     snprintf(m, sizeof(m), "fix lbm_couple: shape template: atom %ld of body %ld has no pose: its body's owner "
-             "does not see it (internal error)", static_cast<long>(atom->tag[i]), p.body);
+             "does not see it (internal error)", p.id, p.body);
     error->one(FLERR, m);
   }
   p.shape = static_cast<int>(s[8]);
@@ -239,7 +239,7 @@ bool TemplatePoses::set_pose(int i, lbm::Particle &p, const lbm::Units &u, const
   bool overlaps = true;
   for (int d = 0; d < 3; d++) {
     double X = s[1 + d];
-    if (domain->periodicity[d]) X += domain->prd[d] * std::nearbyint((atom->x[i][d] - X) / domain->prd[d]);
+    if (domain->periodicity[d]) X += domain->prd[d] * std::nearbyint((x[d] - X) / domain->prd[d]);
     p.pose.x[d] = u.length_to_lattice(X - domain->boxlo[d]);
     overlaps = overlaps && p.pose.x[d] + reach > g.offset[d] - 1 && p.pose.x[d] - reach < g.offset[d] + g.size[d] + 1;
   }

@@ -73,10 +73,13 @@ class TemplatePoses : protected LAMMPS_NS::Pointers {
   // The rows of every local atom of a body, computed on the owners and communicated. Collective; throws
   // CouplingError (on every rank) when a body fits no clump.
   void share(const MultisphereBodies &bodies);
-  // Atom i's body's template pose in lattice units on p, with the template frame's origin moved to the periodic
-  // image of atom i (the owner's X lies within the template's reach of the atom, less than half the box).
-  // Returns whether the template's bounding sphere reaches this rank's cells or its halo.
-  bool set_pose(int i, lbm::Particle &p, const lbm::Units &u, const lbm::LocalGrid &g) const;
+  // The template pose of pose row `row` (row(i): atom i's body's now; after a restart the last mapping's) in
+  // lattice units on p, with the template frame's origin moved to the periodic image of the atom at x [m] (the
+  // owner's X lies within the template's reach of the atom, less than half the box). Returns whether the
+  // template's bounding sphere reaches this rank's cells or its halo.
+  bool set_pose(const double *row, const double *x, lbm::Particle &p, const lbm::Units &u,
+                const lbm::LocalGrid &g) const;
+  const double *row(int i) const { return pose_[i]; }
 
   // The per-atom rows (the fix's grow_arrays) and their communication: true while share() runs its reverse
   // communication, which the fix's pack/unpack_reverse_comm then pass here. Values per atom, as LIGGGHTS 3.8's

@@ -301,6 +301,15 @@ def template_np2(ctx):
 
 
 @case
+def template_mem_np2(ctx):
+    # method mem: the template's solid cells of the last mapping restored, the fresh cells after it refilled alike.
+    from run_templates import write_template
+    spheres, a = dumbbell((2.2e-3, 1.6e-3, 1.2e-3))
+    kw, _ = write_template(ctx, "dumbbell", spheres)
+    compare_bodies(ctx, 2, 2, a, "buoyancy no method mem mem_walls interpolated " + kw)
+
+
+@case
 def template_np1_to_np2(ctx):
     from run_templates import write_template
     spheres, a = dumbbell((0.75e-3, 1.5e-3, 1.5e-3), slow=10)
