@@ -35,10 +35,10 @@ from validation.drag_references import haider_levenspiel, mikhailov_freire, schi
 from validation.drag_references import terminal_velocity as terminal_velocity_of
 from validation.liggghts_log import thermo_rows
 
-TITLE = "terminal velocity of a sphere and of sand-like clumps (coupled: liggghts-lbm, multisphere bodies, PSM)"
+TITLE = "terminal velocity of a sphere and of sand-like clumps (coupled: liggghts-lbm, multisphere bodies, PSM and MEM)"
 DESCRIPTION = ("One multisphere body (one sphere, or a 10-sphere clump of a sand-like grain) released at rest in a "
                "column periodic across (H apart), walls below and above; rho_p 2500, liquid rho 1000, nu 1e-4 "
-               "m^2/s, buoyancy yes; TRT, PSM noble/B2, VED = d cells. u_t = mean vertical velocity of the grain over "
+               "m^2/s, buoyancy yes; TRT, PSM noble/B2 (runs _mem: method mem, interpolated walls), VED = d cells. u_t = mean vertical velocity of the grain over "
                "the last 40 % of the run (notes: drift between that window's halves, the grain's shape factors).")
 REFERENCE = ("force balance with Schiller & Naumann 1933 (sphere) and Haider & Levenspiel 1989 (grains, at the "
              "clump's own VED and Wadell sphericity)")
@@ -57,7 +57,11 @@ ADVICE = ("A settling grain needs its fall, not just its resolution: u_t is reac
           "normalisation (raw -8.1 / -5.5 % and -5.7 / -2.5 % at H = 5 / 8 VED). With subcells 0 (the closed-form "
           "fraction from the template's signed distance: 17x cheaper mapping for 1000 bodies, no gain for one) the "
           "grains settle 1.1 / 1.5 % slower than with 8^3 samples (-9.1 / -7.2 % raw at H = 5 VED). d = 8 -> 12 "
-          "(sand0.81, H = 5 VED) moves u_t by -0.7 % (clump) and -1.4 % (template): the column, not the resolution, is what remains. The thesis (water, Re ~ "
+          "(sand0.81, H = 5 VED) moves u_t by -0.7 % (clump) and -1.4 % (template): the column, not the resolution, is what remains. "
+          "method mem (interpolated walls; the cells whose centre is in a solid voxel, the wall on each link from the "
+          "template's signed distance) at d = 8: the sphere -3.9 / -1.3 % at H = 5 / 8 VED, +0.3 % extrapolated (psm "
+          "-3.0 %); the templates -2.2 and -0.8 % box-free (psm -3.8 / -0.5 %), -3.6 / -2.7 % per sphere at H = 5 VED, "
+          "at the same cost. The thesis (water, Re ~ "
           "3000) was 11.3 and 4.2 % off. "
           "Choose d = 8, H >= 8 VED and shape template for irregular grains (mapping cost: ~13x a union's per body). "
           "In the thesis' water (Re 3000-6600, tau 0.5001-0.5004, Smagorinsky C_s 0.1) the runs are stable but not "
@@ -83,6 +87,9 @@ GRAINS = {"sphere": None, "sand0.81": 0.806, "sand0.67": 0.671}
 # is taken over the last 40 %; the column is FALL + 12 VED long either way.
 FALL = 28
 
+# The momentum exchange's runs (suffix _mem): interpolated walls, since halfway walls slow a moving particle at
+# this tau (0.536 at d = 8; docs/validation_findings.md, the settling sphere of validation/dkt).
+MEM = "method mem mem_walls interpolated"
 PLAN = {
     # The grain's own band is wide (Haider & Levenspiel's scatter, tolerance()): a grain whose c_D were 25 % off
     # would settle ~15-20 % off and could stay inside it. The sphere of the same column, against Schiller-Naumann
@@ -97,7 +104,10 @@ PLAN = {
                ("sphere", 8, 5, "union", "water"), ("sand0.81", 8, 5, "template", "water"),
                ("sand0.67", 8, 5, "template", "water"), ("sand0.81", 12, 5, "template", "water"),
                ("sphere", 12, 5, "union", "water"),
-               ("sand0.81", 8, 5, "template", "glycerol", 0), ("sand0.67", 8, 5, "template", "glycerol", 0)],
+               ("sand0.81", 8, 5, "template", "glycerol", 0), ("sand0.67", 8, 5, "template", "glycerol", 0),
+               ("sphere", 8, 5, "union", "glycerol", 8, "mem"), ("sand0.81", 8, 5, "template", "glycerol", 8, "mem"),
+               ("sand0.67", 8, 5, "template", "glycerol", 8, "mem"), ("sphere", 8, 8, "union", "glycerol", 8, "mem"),
+               ("sand0.81", 8, 8, "template", "glycerol", 8, "mem"), ("sand0.67", 8, 8, "template", "glycerol", 8, "mem")],
     "full": [(g, d, w) for g in GRAINS for d in (8, 12, 16) for w in (5, 8)] +
             [(g, d, 5, "template") for g in ("sand0.81", "sand0.67") for d in (8, 12, 16)] +
             [(g, d, 5, "template" if g != "sphere" else "union", "water") for g in GRAINS for d in (8, 12, 16, 24)],
@@ -134,7 +144,7 @@ def grain(name, shape="union"):
     return tuple(tuple(float(v) for v in sp) for sp in spheres), float(f["ved"]), float(f["sphericity"])
 
 
-def _run(name, d, width, shape="union", liquid="glycerol", subcells=8):
+def _run(name, d, width, shape="union", liquid="glycerol", subcells=8, method="psm"):
     spheres, ved, psi = grain(name, shape)
     nu, les = LIQUIDS[liquid]["nu"], LIQUIDS[liquid]["les"]
     u_ref = terminal_velocity(ved, psi, nu)
@@ -165,6 +175,7 @@ def _run(name, d, width, shape="union", liquid="glycerol", subcells=8):
         integrate = "fix             ms all multisphere"
     params = dict(dx=f"{dx:.9g}", dt=f"{dt:.9g}", nu=f"{nu:g}", les="" if les is None else f"les {les:g}",
                   subcells="" if subcells == 8 else f"subcells {subcells}", tau=f"{tau:.4f}", rho_p=f"{RHO_P:g}",
+                  method="" if method == "psm" else MEM,
                   lx=f"{h * dx:.9g}", ly=f"{h * dx:.9g}", lz=f"{lz * dx:.9g}", skin=f"{0.2 * VED:.6g}",
                   width=h, width_d=width, nspheres=len(spheres), grain=grain_lines, integrate=integrate,
                   shape="" if shape == "union" else "shape template %s %s" % (
@@ -181,6 +192,9 @@ def _run(name, d, width, shape="union", liquid="glycerol", subcells=8):
     if subcells != 8:  # the fix's default; 0: the closed form from the template's signed distance
         settings.update(subcells=subcells)
         suffix += f"_sc{subcells}"
+    if method != "psm":
+        settings.update(method="mem", mem_walls="interpolated")
+        suffix += "_mem"
     return dict(name=f"{name}_d{d}_H{width}d{suffix}", series=name + suffix.replace("_", " "), program="liggghts-lbm",
                 template="settling.in",
                 params=params, size=(h, h, lz), ranks=2, settings=settings)
@@ -244,7 +258,8 @@ def derived_runs(records):
     (u_t,grain x u_t,ref / u_t,sphere)."""
     out = []
     liquid = lambda r: r["settings"].get("liquid", "glycerol")
-    spheres = {(r["settings"]["d"], r["settings"]["H_over_d"], liquid(r)): r for r in records
+    method = lambda r: r["settings"].get("method", "psm")
+    spheres = {(r["settings"]["d"], r["settings"]["H_over_d"], liquid(r), method(r)): r for r in records
                if r["settings"]["grain"] == "sphere"}
     columns = {}
     for r in records:
@@ -258,7 +273,7 @@ def derived_runs(records):
     for r in records:
         # In water the sphere's error (separation from a smooth surface, damped by the LES) says nothing about a
         # sharp-edged grain's: no normalisation there.
-        s = spheres.get((r["settings"]["d"], r["settings"]["H_over_d"], liquid(r)))
+        s = spheres.get((r["settings"]["d"], r["settings"]["H_over_d"], liquid(r), method(r)))
         if r["settings"]["grain"] == "sphere" or s is None or liquid(r) == "water":
             continue
         v = r["value"] * s["reference"] / s["value"]
