@@ -1,13 +1,13 @@
 // Rigid bodies seen as posed voxel templates by the momentum exchange (see lbm/coupling/mem/mem_coupling.h,
 // set_templates). A cell is solid when its centre lies in a solid voxel of the posed template (the one-point sample
 // of TemplateShape::cell_fraction), and goes to the nearest sphere of the body's image
-// (coupling/shared/template_images.h): its rigid velocity v + omega x (c - x) is the body's, and the caller's sums
+// (coupling/template_images.h): its rigid velocity v + omega x (c - x) is the body's, and the caller's sums
 // over the spheres give the body's force and torque, as for the partially saturated cells' templates.
 #include <algorithm>
 #include <cmath>
 
 #include "coupling/mem/rigid_cells.h"
-#include "coupling/shared/template_images.h"
+#include "coupling/template_images.h"
 #include "lbm/core/d3q19.h"
 #include "lbm/coupling/mem/mem_coupling.h"
 

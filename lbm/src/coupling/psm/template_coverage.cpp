@@ -1,12 +1,12 @@
 // Rigid bodies seen as posed voxel templates (Particle::shape >= 0, lbm/geometry/template_shape.h): each image of a
 // body (its spheres with the same body and pose) covers the cells of this rank that its template reaches, with the
 // template's fraction (sampled, or closed-form with subcells 0); each cell is entered on the nearest of that image's
-// spheres (coupling/shared/template_images.h), whose v + omega x (c - x) is the rigid velocity at the cell and whose
+// spheres (coupling/template_images.h), whose v + omega x (c - x) is the rigid velocity at the cell and whose
 // centre is the torque arm's origin, so the caller's sums over the spheres give the body's force and torque (as for
 // unions, lbm/src/coupling/psm/body_coverage.cpp).
 #include <vector>
 
-#include "coupling/shared/template_images.h"
+#include "coupling/template_images.h"
 #include "geometry/sphere_cells.h"
 #include "lbm/coupling/psm/psm_coupling.h"
 

@@ -22,7 +22,7 @@
 namespace lbm {
 
 class SphereCellCache;  // lbm/src/coupling/psm/sphere_cell_cache.h
-struct TemplateImages;  // lbm/src/coupling/shared/template_images.h
+struct TemplateImages;  // lbm/src/coupling/template_images.h
 
 // Weighting B of the solid operator in a cell of solid fraction eps (Noble & Torczynski 1998; the first two forms
 // compared by Rettinger & Ruede 2017, Comput. Fluids 154, sec. 2.3, and Owen, Leonardi & Feng 2011, IJNME 87;
@@ -133,7 +133,7 @@ class PsmCoupling : public ParticleCoupling {
   // The particles with shape >= 0, as posed voxel templates per body image
   // (lbm/src/coupling/psm/template_coverage.cpp).
   void map_templates(const LocalGrid& grid);
-  // Enters the cells of image m of images (lbm/src/coupling/shared/template_images.h; its spheres all have this
+  // Enters the cells of image m of images (lbm/src/coupling/template_images.h; its spheres all have this
   // shape and pose) with fraction(cell centre).
   template <class Fraction>
   void cover_image(const LocalGrid& grid, const TemplateShape& shape, const ShapePose& pose,

@@ -1,5 +1,5 @@
 // Template particles grouped by image (see template_images.h).
-#include "coupling/shared/template_images.h"
+#include "coupling/template_images.h"
 
 #include <algorithm>
 #include <string>
