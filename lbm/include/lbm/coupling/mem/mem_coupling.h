@@ -2,9 +2,10 @@
 // Particles seen by the fluid as moving solid obstacles: momentum exchange with link bounce-back (MEM; Ladd 1994,
 // J. Fluid Mech. 271, 285; Aidun, Lu & Ding 1998, J. Fluid Mech. 373, 287; thesis sec. 3.3.1).
 //
-// Each step the cells whose centre lies inside a particle are solid; every link from a fluid cell x of this rank
-// to a solid cell y = x + c_i bounces back halfway with the wall velocity u_w = v + omega x (x_b - x_c) at the
-// link midpoint x_b = x + c_i / 2 (Ladd 1994, eq 5, with the reference density rho0 = 1):
+// Each step the cells whose centre lies inside a particle (or its body's voxel template: set_templates) are solid;
+// every link from a fluid cell x of this rank to a solid cell y = x + c_i bounces back halfway with the wall
+// velocity u_w = v + omega x (x_b - x_c) at the link midpoint x_b = x + c_i / 2 (Ladd 1994, eq 5, with the
+// reference density rho0 = 1):
 //   f_inv(i)(x, t + 1) = f*_i(x, t) - 2 w_i rho0 c_i.u_w / c_s^2.
 // Interpolated walls (MemWalls::Interpolated): the linear interpolated bounce-back of Bouzidi, Firdaouss &
 // Lallemand 2001 (Phys. Fluids 13, 3452), its moving-wall term split as in Lallemand & Luo 2003 (J. Comput. Phys.
