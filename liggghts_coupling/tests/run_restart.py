@@ -309,12 +309,23 @@ def template_mem_np2(ctx):
     compare_bodies(ctx, 2, 2, a, "buoyancy no method mem mem_walls interpolated " + kw)
 
 
-@case
-def template_np1_to_np2(ctx):
+def template_np1_to_np2_with(ctx, fix):
     from run_templates import write_template
     spheres, a = dumbbell((0.75e-3, 1.5e-3, 1.5e-3), slow=10)
     kw, _ = write_template(ctx, "dumbbell", spheres)
-    compare_bodies(ctx, 1, 2, a, "buoyancy no " + kw)
+    compare_bodies(ctx, 1, 2, a, "buoyancy no " + fix + kw)
+
+
+@case
+def template_np1_to_np2(ctx):
+    template_np1_to_np2_with(ctx, "")
+
+
+# Halfway walls: interpolated ones sum their mass correction over the ranks, in another order on 2 ranks than on 1
+# (this case then differs by round-off, 1e-16 of the velocities).
+@case
+def template_mem_np1_to_np2(ctx):
+    template_np1_to_np2_with(ctx, "method mem ")
 
 
 # --- refusals -----------------------------------------------------------------------------------------------------
