@@ -321,8 +321,8 @@ def template_np1_to_np2(ctx):
     template_np1_to_np2_with(ctx, "")
 
 
-# Halfway walls: interpolated ones sum their mass correction over the ranks, in another order on 2 ranks than on 1
-# (this case then differs by round-off, 1e-16 of the velocities).
+# Halfway walls: with interpolated ones this case differs by round-off (1e-16 of the velocities), presumably from
+# their mass correction, summed over the ranks in another order on 2 ranks than on 1 (not traced further).
 @case
 def template_mem_np1_to_np2(ctx):
     template_np1_to_np2_with(ctx, "method mem ")
