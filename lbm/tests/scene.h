@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <functional>
 #include <memory>
 
@@ -69,6 +70,13 @@ inline double global_max(const Solver& s, const CellFunction& fn) {
   });
   MPI_Allreduce(MPI_IN_PLACE, &m, 1, MPI_DOUBLE, MPI_MAX, s.grid().comm);
   return m;
+}
+
+// The largest deviation of any fluid cell from the uniform state rho = 1, u = u0 (density or a velocity component).
+inline double deviation_from_uniform(const Solver& s, const std::array<double, 3>& u0) {
+  return global_max(s, [&](int, int, int, double rho, const std::array<double, 3>& u) {
+    return std::max({std::abs(rho - 1.0), std::abs(u[0] - u0[0]), std::abs(u[1] - u0[1]), std::abs(u[2] - u0[2])});
+  });
 }
 
 }  // namespace lbm::test

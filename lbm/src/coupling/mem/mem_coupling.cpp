@@ -82,18 +82,19 @@ void MemCoupling::map(const LocalGrid& grid, const std::uint8_t* wall, double* f
   // Solid cells: centre inside a sphere, over the interior and the ghost layer (a ghost solid cell bounds the
   // links of this rank's fluid cells). Where spheres overlap, the cell goes to the first of them.
   const Int3 lo = grid.offset;
+  bool templates = false;
   for (std::size_t n = 0; n < particles_.size(); ++n) {
     const Particle& p = particles_[n];
-    if (!(p.radius > 0) || p.shape >= 0) continue;  // templates: map_template_cells
-    Int3 a{}, b{};
-    for (int d = 0; d < 3; ++d) {
-      a[d] = std::max(-1, static_cast<int>(std::ceil(p.x[d] - p.radius - 0.5)) - lo[d]);
-      b[d] = std::min(grid.size[d], static_cast<int>(std::floor(p.x[d] + p.radius - 0.5)) - lo[d]);
+    if (!(p.radius > 0)) continue;
+    if (p.shape >= 0) {  // map_template_cells
+      templates = true;
+      continue;
     }
+    const mem::CellRange cells = mem::cells_within(grid, p.x, p.radius);
     const double r2 = p.radius * p.radius;
-    for (int z = a[2]; z <= b[2]; ++z)
-      for (int y = a[1]; y <= b[1]; ++y)
-        for (int x = a[0]; x <= b[0]; ++x) {
+    for (int z = cells.lo[2]; z <= cells.hi[2]; ++z)
+      for (int y = cells.lo[1]; y <= cells.hi[1]; ++y)
+        for (int x = cells.lo[0]; x <= cells.hi[0]; ++x) {
           const std::array<double, 3> r{lo[0] + x + 0.5 - p.x[0], lo[1] + y + 0.5 - p.x[1], lo[2] + z + 0.5 - p.x[2]};
           if (r[0] * r[0] + r[1] * r[1] + r[2] * r[2] >= r2) continue;
           const std::size_t k = grid.index(x, y, z);
@@ -104,7 +105,7 @@ void MemCoupling::map(const LocalGrid& grid, const std::uint8_t* wall, double* f
         }
   }
 
-  map_template_cells(grid, wall);
+  if (templates) map_template_cells(grid, wall);
 
   // Fresh cells: solid at the last mapping, fluid now, in the interior (refilled here) and in the ghost layer
   // (refilled by their rank). Marked first, so that no fresh cell lends its (stale) density to a neighbour's refill.

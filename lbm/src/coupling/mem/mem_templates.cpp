@@ -4,7 +4,6 @@
 // (coupling/template_images.h): its rigid velocity v + omega x (c - x) is the body's, and the caller's sums
 // over the spheres give the body's force and torque, as for the partially saturated cells' templates.
 #include <algorithm>
-#include <cmath>
 
 #include "coupling/mem/rigid_cells.h"
 #include "coupling/template_images.h"
@@ -31,14 +30,10 @@ void MemCoupling::map_template_cells(const LocalGrid& grid, const std::uint8_t* 
     const Particle& p0 = particles_[images.order[images.starts[m]]];
     const TemplateShape& shape = shapes_[p0.shape];
     // The cells whose centre is within reach of the template frame's origin, over the interior and the ghost layer.
-    Int3 a{}, b{};
-    for (int d = 0; d < 3; ++d) {
-      a[d] = std::max(-1, static_cast<int>(std::ceil(p0.pose.x[d] - shape.reach() - 0.5)) - lo[d]);
-      b[d] = std::min(grid.size[d], static_cast<int>(std::floor(p0.pose.x[d] + shape.reach() - 0.5)) - lo[d]);
-    }
-    for (int z = a[2]; z <= b[2]; ++z)
-      for (int y = a[1]; y <= b[1]; ++y)
-        for (int x = a[0]; x <= b[0]; ++x) {
+    const mem::CellRange cells = mem::cells_within(grid, p0.pose.x, shape.reach());
+    for (int z = cells.lo[2]; z <= cells.hi[2]; ++z)
+      for (int y = cells.lo[1]; y <= cells.hi[1]; ++y)
+        for (int x = cells.lo[0]; x <= cells.hi[0]; ++x) {
           const std::size_t k = grid.index(x, y, z);
           if (wall[k] || owner_[k] >= 0) continue;
           const std::array<double, 3> c{lo[0] + x + 0.5, lo[1] + y + 0.5, lo[2] + z + 0.5};

@@ -74,9 +74,7 @@ void check_uniform_flow_stays_uniform(MemWalls walls) {
   long refilled = mc.refilled_cells();
   MPI_Allreduce(MPI_IN_PLACE, &refilled, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
   EXPECT_GT(refilled, 300) << "the test must refill cells";
-  const double du = test::global_max(*s, [&](int, int, int, double rho, const std::array<double, 3>& u) {
-    return std::max({std::abs(rho - 1.0), std::abs(u[0] - u0[0]), std::abs(u[1] - u0[1]), std::abs(u[2] - u0[2])});
-  });
+  const double du = test::deviation_from_uniform(*s, u0);
   EXPECT_LT(du, 1e-13) << "largest deviation from the uniform flow";
   EXPECT_LT(worst_force, 1e-13) << "force on a sphere moving with the flow";
 }
