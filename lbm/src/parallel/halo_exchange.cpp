@@ -36,52 +36,91 @@ HaloExchange::HaloExchange(const Decomposition& dec, Int3 pos, const LocalGrid& 
     }
     faces_[face].neighbour = dec.rank_at(npos);
     const int n = grid.size[axis];
-    faces_[face].boundary = layer_cells(axis, side < 0 ? 0 : n - 1);
-    faces_[face].ghost = layer_cells(axis, side < 0 ? -1 : n);
+    faces_[face].boundary = layer(axis, side < 0 ? 0 : n - 1);
+    faces_[face].ghost = layer(axis, side < 0 ? -1 : n);
   }
 }
 
-// The cells of one layer across the full padded extent of the other two axes, z-y-x order on both sides.
-std::vector<std::size_t> HaloExchange::layer_cells(int axis, int layer) const {
+// Layer index of axis across the padded extent -1..n of the other two (x fastest: a cell per run across x, a row
+// of x per run across y and z).
+HaloExchange::Layer HaloExchange::layer(int axis, int index) const {
   const Int3 n = grid_.size;
-  Int3 lo{-1, -1, -1}, hi{n[0], n[1], n[2]};
-  lo[axis] = hi[axis] = layer;
-  std::vector<std::size_t> cells;
-  for (int z = lo[2]; z <= hi[2]; ++z)
-    for (int y = lo[1]; y <= hi[1]; ++y)
-      for (int x = lo[0]; x <= hi[0]; ++x) cells.push_back(grid_.index(x, y, z));
-  return cells;
+  const std::size_t row = grid_.px(), plane = grid_.px() * grid_.py(), xs = static_cast<std::size_t>(n[0]) + 2;
+  if (axis == 0) return {grid_.index(index, -1, -1), grid_.py() * grid_.pz(), row, 1};
+  if (axis == 1) return {grid_.index(-1, index, -1), grid_.pz(), plane, xs};
+  return {grid_.index(-1, -1, index), grid_.py(), row, xs};
 }
 
+namespace {
+// Calls copy(offset, run) for each run of layer: offset = its first padded index, run = its rank in the layer.
+template <class Runs>
+void for_each_run(std::size_t first, std::size_t runs, std::size_t stride, Runs&& copy) {
+  for (std::size_t r = 0; r < runs; ++r) copy(first + r * stride, r);
+}
+}  // namespace
+
 template <class Real>
-void HaloExchange::pack(const Real* f, const std::vector<std::size_t>& cells, const std::vector<int>& slots,
+void HaloExchange::pack(const Real* f, const Layer& layer, const std::vector<int>& slots,
                         std::vector<std::byte>& buf) const {
-  const std::size_t s = grid_.stride();
-  buf.resize(slots.size() * cells.size() * sizeof(Real));  // once: the size only changes with the precision
-  std::byte* out = buf.data();
-  for (int i : slots)
-    for (std::size_t k : cells) {
-      std::memcpy(out, &f[i * s + k], sizeof(Real));
-      out += sizeof(Real);
-    }
+  const std::size_t s = grid_.stride(), len = layer.length;
+  buf.resize(slots.size() * layer.cells() * sizeof(Real));  // once: the size only changes with the precision
+  Real* out = reinterpret_cast<Real*>(buf.data());
+  for (int i : slots) {
+    const Real* src = f + i * s;
+    if (len == 1)
+      for_each_run(layer.first, layer.runs, layer.run_stride, [&](std::size_t k, std::size_t r) { out[r] = src[k]; });
+    else
+      for_each_run(layer.first, layer.runs, layer.run_stride,
+                   [&](std::size_t k, std::size_t r) { std::memcpy(out + r * len, src + k, len * sizeof(Real)); });
+    out += layer.cells();
+  }
 }
 
 template <class Real>
-void HaloExchange::unpack(Real* f, const std::vector<std::size_t>& cells, const std::vector<int>& slots,
+void HaloExchange::unpack(Real* f, const Layer& layer, const std::vector<int>& slots,
                           const std::vector<std::byte>& buf) const {
-  const std::size_t s = grid_.stride();
-  const std::byte* in = buf.data();
-  for (int i : slots)
-    for (std::size_t k : cells) {
-      std::memcpy(&f[i * s + k], in, sizeof(Real));
-      in += sizeof(Real);
-    }
+  const std::size_t s = grid_.stride(), len = layer.length;
+  const Real* in = reinterpret_cast<const Real*>(buf.data());
+  for (int i : slots) {
+    Real* dst = f + i * s;
+    if (len == 1)
+      for_each_run(layer.first, layer.runs, layer.run_stride, [&](std::size_t k, std::size_t r) { dst[k] = in[r]; });
+    else
+      for_each_run(layer.first, layer.runs, layer.run_stride,
+                   [&](std::size_t k, std::size_t r) { std::memcpy(dst + k, in + r * len, len * sizeof(Real)); });
+    in += layer.cells();
+  }
+}
+
+// Layer to layer on this rank (both of one axis: the same shape), what pack and unpack through a buffer give.
+template <class Real>
+void HaloExchange::copy(Real* f, const Layer& from, const Layer& to, const std::vector<int>& slots) const {
+  const std::size_t s = grid_.stride(), len = from.length, shift = to.first - from.first;
+  for (int i : slots) {
+    Real* p = f + i * s;
+    if (len == 1)
+      for_each_run(from.first, from.runs, from.run_stride, [&](std::size_t k, std::size_t) { p[k + shift] = p[k]; });
+    else
+      for_each_run(from.first, from.runs, from.run_stride,
+                   [&](std::size_t k, std::size_t) { std::memcpy(p + k + shift, p + k, len * sizeof(Real)); });
+  }
 }
 
 template <class Real>
 void HaloExchange::exchange(Real* f, bool forward) {
   for (int step = 0; step < 3; ++step) {
     const int axis = forward ? step : 2 - step;
+    FaceLink& lo = faces_[2 * axis];
+    if (lo.neighbour == my_rank_ && faces_[2 * axis + 1].neighbour == my_rank_) {
+      // Periodic with this rank alone along the axis. forward: my ghost on a face gets the opposite boundary's
+      // slots that point into it; reverse: my boundary gets what the opposite ghost received for it.
+      for (int face = 2 * axis; face < 2 * axis + 2; ++face) {
+        const FaceLink &link = faces_[face], &opposite = faces_[face ^ 1];
+        if (forward) copy(f, opposite.boundary, link.ghost, outgoing_[face]);
+        else copy(f, opposite.ghost, link.boundary, incoming_[face]);
+      }
+      continue;
+    }
     MPI_Request requests[4];
     int nreq = 0;
     for (int face = 2 * axis; face < 2 * axis + 2; ++face) {
@@ -91,22 +130,17 @@ void HaloExchange::exchange(Real* f, bool forward) {
       // reverse: send what my cells wrote into my ghost (c[d] = side).
       if (forward) pack(f, link.boundary, incoming_[face], link.send);
       else pack(f, link.ghost, outgoing_[face], link.send);
-      const int opposite = face ^ 1;
-      if (link.neighbour == my_rank_ && faces_[opposite].neighbour == my_rank_) continue;  // self: copy below
       const int count = static_cast<int>(link.send.size() / sizeof(Real));
       link.recv.resize(link.send.size());
-      MPI_Irecv(link.recv.data(), count, mpi_type<Real>(), link.neighbour, opposite, grid_.comm, &requests[nreq++]);
+      MPI_Irecv(link.recv.data(), count, mpi_type<Real>(), link.neighbour, face ^ 1, grid_.comm, &requests[nreq++]);
       MPI_Isend(link.send.data(), count, mpi_type<Real>(), link.neighbour, face, grid_.comm, &requests[nreq++]);
     }
     if (nreq) MPI_Waitall(nreq, requests, MPI_STATUSES_IGNORE);
     for (int face = 2 * axis; face < 2 * axis + 2; ++face) {
       FaceLink& link = faces_[face];
       if (link.neighbour < 0) continue;
-      const int opposite = face ^ 1;
-      const std::vector<std::byte>& data =
-          link.neighbour == my_rank_ && faces_[opposite].neighbour == my_rank_ ? faces_[opposite].send : link.recv;
-      if (forward) unpack(f, link.ghost, outgoing_[face], data);
-      else unpack(f, link.boundary, incoming_[face], data);
+      if (forward) unpack(f, link.ghost, outgoing_[face], link.recv);
+      else unpack(f, link.boundary, incoming_[face], link.recv);
     }
   }
 }

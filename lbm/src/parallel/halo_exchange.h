@@ -7,7 +7,9 @@
 // Faces are exchanged axis by axis over the full padded extent of the other axes (x, y, z forward; z, y, x
 // reverse), so populations crossing an edge reach the diagonal neighbour in two hops. Every (cell, slot) pair has
 // exactly one writer, so received values simply overwrite. The values travel in their stored type (Real, the
-// precision of the populations): float halves the bytes exchanged.
+// precision of the populations): float halves the bytes exchanged. A layer is a set of equally spaced runs of
+// consecutive cells (one cell per run across x, a row per run across y and z), copied run by run; an axis whose
+// two faces both lead back to this rank (periodic, one rank along it) copies layer to layer, without a buffer.
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -25,20 +27,26 @@ class HaloExchange {
   void reverse(Real* f) { exchange(f, false); }
 
  private:
+  // One layer of cells across the full padded extent of the other two axes, in z-y-x order: runs of length
+  // consecutive cells, the first at padded index first, the next run_stride further on.
+  struct Layer {
+    std::size_t first = 0, runs = 0, run_stride = 0, length = 0;
+    std::size_t cells() const { return runs * length; }
+  };
   struct FaceLink {
-    int neighbour = -1;  // rank across the face, -1 where the face is a domain boundary
-    std::vector<std::size_t> boundary, ghost;  // padded indices of the layer inside / outside the face
+    int neighbour = -1;    // rank across the face, -1 where the face is a domain boundary
+    Layer boundary, ghost;  // the layer inside / outside the face
     std::vector<std::byte> send, recv;  // the values of the face in their stored type, sized by pack()
   };
   template <class Real>
   void exchange(Real* f, bool forward);
   template <class Real>
-  void pack(const Real* f, const std::vector<std::size_t>& cells, const std::vector<int>& slots,
-            std::vector<std::byte>& buf) const;
+  void pack(const Real* f, const Layer& layer, const std::vector<int>& slots, std::vector<std::byte>& buf) const;
   template <class Real>
-  void unpack(Real* f, const std::vector<std::size_t>& cells, const std::vector<int>& slots,
-              const std::vector<std::byte>& buf) const;
-  std::vector<std::size_t> layer_cells(int axis, int layer) const;
+  void unpack(Real* f, const Layer& layer, const std::vector<int>& slots, const std::vector<std::byte>& buf) const;
+  template <class Real>
+  void copy(Real* f, const Layer& from, const Layer& to, const std::vector<int>& slots) const;
+  Layer layer(int axis, int index) const;
 
   LocalGrid grid_;
   int my_rank_ = 0;
