@@ -5,11 +5,14 @@
 //                                    [--precision double|float] [--all]
 //
 // Prints one greppable line per configuration ("lbm-bench: ...") and, last, one JSON object for the main one.
-// MLUPS = N^3 steps / wall seconds / 1e6, best of 3 repetitions. Bytes per cell update = 19 reads + 19 writes of
+// MLUPS = N^3 steps / wall seconds / 1e6, best of 5 repetitions. Bytes per cell update = 19 reads + 19 writes of
 // the stored populations, 8 bytes in double (304 B), 4 in float (152 B) (AA pattern, no write-allocate). Bandwidth
 // reference: each rank updates a double array as large as its populations in place (a[i] = s * a[i]), all ranks
-// at once, best of several passes — the same traffic pattern as an in-place sweep — measured before and after the
-// kernels; the higher value is used, so the ratio is not flattered by load that slowed the reference.
+// at once, best of several passes — the same traffic pattern as an in-place sweep — measured before and after
+// each repetition. bw_ratio is the median over the repetitions of the sweep's bytes per second over the higher of
+// its two adjacent bandwidth figures: on a machine whose bandwidth drifts (a shared VM: 50-100 GB/s within
+// minutes here) a sweep is compared with the memory as it was seconds around it, not with its best moment of the
+// run, and the median keeps one disturbed repetition from deciding.
 #include <mpi.h>
 
 #include <algorithm>
@@ -94,12 +97,18 @@ double inplace_bandwidth(std::size_t doubles_per_rank) {
   return 2.0 * sizeof(double) * doubles_per_rank * ranks / best;
 }
 
+constexpr int kRepetitions = 5;  // odd: the median is one of them
+
 struct Result {
-  double mlups;
+  double mlups;       // best of the repetitions
   std::string name;
+  double ratio;       // median over the repetitions of bytes/s over the adjacent bandwidth (header)
+  double bandwidth;   // the highest bandwidth figure around this kernel's repetitions [bytes/s]
+  double ratio_min, ratio_max;
 };
 
-Result run(const Options& o, const std::string& collision, bool force, double les) {
+Result run(const Options& o, const std::string& collision, bool force, double les, std::size_t probe_doubles,
+           double bytes) {
   int ranks = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   FluidConfig cfg;
@@ -117,15 +126,26 @@ Result run(const Options& o, const std::string& collision, bool force, double le
     u = {1e-3 * ((x * 7 + y * 3 + z) % 5), 0, 0};
   });
   s.run(2);  // warm up: page in, first halo exchange
-  double seconds = 1e300;
-  for (int repeat = 0; repeat < 3; ++repeat) {  // best of 3: the least disturbed by other load
+  Result r{0, s.sweep_name(), 0, 0, 1e300, 0};
+  std::vector<double> ratios;
+  double before = inplace_bandwidth(probe_doubles);
+  for (int repeat = 0; repeat < kRepetitions; ++repeat) {
     MPI_Barrier(MPI_COMM_WORLD);
     const double t0 = MPI_Wtime();
     s.run(o.steps);
     MPI_Barrier(MPI_COMM_WORLD);
-    seconds = std::min(seconds, MPI_Wtime() - t0);
+    const double mlups = double(o.n) * o.n * o.n * o.steps / (MPI_Wtime() - t0) / 1e6;
+    const double after = inplace_bandwidth(probe_doubles);
+    ratios.push_back(mlups * 1e6 * bytes / std::max(before, after));
+    r.mlups = std::max(r.mlups, mlups);
+    r.bandwidth = std::max({r.bandwidth, before, after});
+    before = after;
   }
-  return {double(o.n) * o.n * o.n * o.steps / seconds / 1e6, s.sweep_name()};
+  std::sort(ratios.begin(), ratios.end());
+  r.ratio = ratios[ratios.size() / 2];
+  r.ratio_min = ratios.front();
+  r.ratio_max = ratios.back();
+  return r;
 }
 
 }  // namespace
@@ -139,31 +159,28 @@ int main(int argc, char** argv) {
   const double bytes = bytes_per_cell_update(o.precision);
   const std::size_t cells_per_rank = std::size_t(o.n) * o.n * o.n / ranks;
   const std::size_t doubles_per_rank = d3q19::Q * cells_per_rank * population_bytes(o.precision) / sizeof(double);
-  double bw = inplace_bandwidth(doubles_per_rank);
   auto report = [&](const Result& r) {
     if (rank == 0)
-      std::printf("lbm-bench: kernel %-12s n %d ranks %d steps %d  %8.1f MLUPS  %6.1f GB/s  bw_ratio %.3f\n",
-                  r.name.c_str(), o.n, ranks, o.steps, r.mlups, r.mlups * bytes / 1e3, r.mlups * 1e6 * bytes / bw);
+      std::printf("lbm-bench: kernel %-12s n %d ranks %d steps %d  %8.1f MLUPS  %6.1f GB/s  bw_ratio %.3f "
+                  "(%.3f-%.3f, bandwidth %.1f GB/s)\n",
+                  r.name.c_str(), o.n, ranks, o.steps, r.mlups, r.mlups * bytes / 1e3, r.ratio, r.ratio_min,
+                  r.ratio_max, r.bandwidth / 1e9);
   };
-  if (rank == 0)
-    std::printf("lbm-bench: in-place update bandwidth %.1f GB/s (%d ranks) -> roofline %.1f MLUPS at %.0f B/cell\n",
-                bw / 1e9, ranks, bw / bytes / 1e6, bytes);
   std::vector<Result> results;
   if (o.all) {  // every operator, and TRT with forcing / LES switched on
-    for (const char* c : {"bgk", "trt", "mrt"}) results.push_back(run(o, c, false, 0));
-    results.push_back(run(o, "trt", true, 0));
-    results.push_back(run(o, "trt", false, 0.1));
+    for (const char* c : {"bgk", "trt", "mrt"}) results.push_back(run(o, c, false, 0, doubles_per_rank, bytes));
+    results.push_back(run(o, "trt", true, 0, doubles_per_rank, bytes));
+    results.push_back(run(o, "trt", false, 0.1, doubles_per_rank, bytes));
   }
-  const Result main_result = run(o, o.collision, o.force, o.les);
+  const Result main_result = run(o, o.collision, o.force, o.les, doubles_per_rank, bytes);
   results.push_back(main_result);
-  bw = std::max(bw, inplace_bandwidth(doubles_per_rank));
-  if (rank == 0) std::printf("lbm-bench: in-place update bandwidth, best before/after: %.1f GB/s\n", bw / 1e9);
   for (const Result& r : results) report(r);
   if (rank == 0)
     std::printf("{\"mlups\": %.2f, \"bytes_per_cell\": %.0f, \"bandwidth_gbs\": %.2f, \"bw_ratio\": %.4f, "
+                "\"bw_ratio_min\": %.4f, \"bw_ratio_max\": %.4f, "
                 "\"ranks\": %d, \"n\": %d, \"steps\": %d, \"kernel\": \"%s\", \"precision\": \"%s\"}\n",
-                main_result.mlups, bytes, bw / 1e9, main_result.mlups * 1e6 * bytes / bw, ranks, o.n, o.steps,
-                main_result.name.c_str(), to_string(o.precision));
+                main_result.mlups, bytes, main_result.bandwidth / 1e9, main_result.ratio, main_result.ratio_min,
+                main_result.ratio_max, ranks, o.n, o.steps, main_result.name.c_str(), to_string(o.precision));
   MPI_Finalize();
   return 0;
 }
