@@ -52,10 +52,16 @@ HaloExchange::Layer HaloExchange::layer(int axis, int index) const {
 }
 
 namespace {
-// Calls copy(offset, run) for each run of layer: offset = its first padded index, run = its rank in the layer.
-template <class Runs>
-void for_each_run(std::size_t first, std::size_t runs, std::size_t stride, Runs&& copy) {
-  for (std::size_t r = 0; r < runs; ++r) copy(first + r * stride, r);
+// Calls move(k, r) for each run of a layer: k = its first padded index, r = its rank in the layer.
+template <class Move>
+void for_each_run(std::size_t first, std::size_t runs, std::size_t stride, Move&& move) {
+  for (std::size_t r = 0; r < runs; ++r) move(first + r * stride, r);
+}
+// The len values of one run from src to dst: a single cell (the x faces) by assignment, a row by memcpy.
+template <class Real>
+void move_run(Real* dst, const Real* src, std::size_t len) {
+  if (len == 1) *dst = *src;
+  else std::memcpy(dst, src, len * sizeof(Real));
 }
 }  // namespace
 
@@ -67,11 +73,8 @@ void HaloExchange::pack(const Real* f, const Layer& layer, const std::vector<int
   Real* out = reinterpret_cast<Real*>(buf.data());
   for (int i : slots) {
     const Real* src = f + i * s;
-    if (len == 1)
-      for_each_run(layer.first, layer.runs, layer.run_stride, [&](std::size_t k, std::size_t r) { out[r] = src[k]; });
-    else
-      for_each_run(layer.first, layer.runs, layer.run_stride,
-                   [&](std::size_t k, std::size_t r) { std::memcpy(out + r * len, src + k, len * sizeof(Real)); });
+    for_each_run(layer.first, layer.runs, layer.run_stride,
+                 [&](std::size_t k, std::size_t r) { move_run(out + r * len, src + k, len); });
     out += layer.cells();
   }
 }
@@ -83,11 +86,8 @@ void HaloExchange::unpack(Real* f, const Layer& layer, const std::vector<int>& s
   const Real* in = reinterpret_cast<const Real*>(buf.data());
   for (int i : slots) {
     Real* dst = f + i * s;
-    if (len == 1)
-      for_each_run(layer.first, layer.runs, layer.run_stride, [&](std::size_t k, std::size_t r) { dst[k] = in[r]; });
-    else
-      for_each_run(layer.first, layer.runs, layer.run_stride,
-                   [&](std::size_t k, std::size_t r) { std::memcpy(dst + k, in + r * len, len * sizeof(Real)); });
+    for_each_run(layer.first, layer.runs, layer.run_stride,
+                 [&](std::size_t k, std::size_t r) { move_run(dst + k, in + r * len, len); });
     in += layer.cells();
   }
 }
@@ -98,11 +98,8 @@ void HaloExchange::copy(Real* f, const Layer& from, const Layer& to, const std::
   const std::size_t s = grid_.stride(), len = from.length, shift = to.first - from.first;
   for (int i : slots) {
     Real* p = f + i * s;
-    if (len == 1)
-      for_each_run(from.first, from.runs, from.run_stride, [&](std::size_t k, std::size_t) { p[k + shift] = p[k]; });
-    else
-      for_each_run(from.first, from.runs, from.run_stride,
-                   [&](std::size_t k, std::size_t) { std::memcpy(p + k + shift, p + k, len * sizeof(Real)); });
+    for_each_run(from.first, from.runs, from.run_stride,
+                 [&](std::size_t k, std::size_t) { move_run(p + k + shift, p + k, len); });
   }
 }
 
