@@ -126,7 +126,8 @@ Result run(const Options& o, const std::string& collision, bool force, double le
     u = {1e-3 * ((x * 7 + y * 3 + z) % 5), 0, 0};
   });
   s.run(2);  // warm up: page in, first halo exchange
-  Result r{0, s.sweep_name(), 0, 0, 1e300, 0};
+  Result r{};  // the ratios are set from the sorted repetitions below
+  r.name = s.sweep_name();
   std::vector<double> ratios;
   double before = inplace_bandwidth(probe_doubles);
   for (int repeat = 0; repeat < kRepetitions; ++repeat) {
