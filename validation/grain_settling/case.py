@@ -89,7 +89,7 @@ FALL = 28
 
 # The momentum exchange's runs (suffix _mem): interpolated walls, since halfway walls slow a moving particle at
 # this tau (0.536 at d = 8; docs/validation_findings.md, the settling sphere of validation/dkt).
-MEM = "method mem mem_walls interpolated"
+MEM = dict(method="mem", mem_walls="interpolated")
 PLAN = {
     # The grain's own band is wide (Haider & Levenspiel's scatter, tolerance()): a grain whose c_D were 25 % off
     # would settle ~15-20 % off and could stay inside it. The sphere of the same column, against Schiller-Naumann
@@ -175,7 +175,7 @@ def _run(name, d, width, shape="union", liquid="glycerol", subcells=8, method="p
         integrate = "fix             ms all multisphere"
     params = dict(dx=f"{dx:.9g}", dt=f"{dt:.9g}", nu=f"{nu:g}", les="" if les is None else f"les {les:g}",
                   subcells="" if subcells == 8 else f"subcells {subcells}", tau=f"{tau:.4f}", rho_p=f"{RHO_P:g}",
-                  method="" if method == "psm" else MEM,
+                  method="" if method == "psm" else " ".join(f"{k} {v}" for k, v in MEM.items()),
                   lx=f"{h * dx:.9g}", ly=f"{h * dx:.9g}", lz=f"{lz * dx:.9g}", skin=f"{0.2 * VED:.6g}",
                   width=h, width_d=width, nspheres=len(spheres), grain=grain_lines, integrate=integrate,
                   shape="" if shape == "union" else "shape template %s %s" % (
@@ -193,7 +193,7 @@ def _run(name, d, width, shape="union", liquid="glycerol", subcells=8, method="p
         settings.update(subcells=subcells)
         suffix += f"_sc{subcells}"
     if method != "psm":
-        settings.update(method="mem", mem_walls="interpolated")
+        settings.update(MEM)
         suffix += "_mem"
     return dict(name=f"{name}_d{d}_H{width}d{suffix}", series=name + suffix.replace("_", " "), program="liggghts-lbm",
                 template="settling.in",
